@@ -23,38 +23,32 @@ class MirrorWalls {
   bool has_wall(int d, int side) const { return walls_[2 * d + side] != WallType::none; }
 
   /// Append the images of the owned and halo particles; src records each image's source.
+  /// Two passes: count the images, grow every array once, then fill them in (the same images in
+  /// the same order as appending them one at a time).
   void make_ghosts(ParticleSet<D>& ps, std::vector<std::uint32_t>& src) const {
-    src.clear();
     const std::size_t n = ps.size();  // owned and halo particles
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const unsigned near = near_faces(ps.x[i], nullptr);
+      if (near) count += (std::size_t{1} << __builtin_popcount(near)) - 1;
+    }
+    src.resize(count);
+    ps.resize(n + count);
+    std::size_t k = n;
     for (std::size_t i = 0; i < n; ++i) {
       // Per axis: 0 = no image, 1 = image across lo, 2 = image across hi.
       std::array<int, 3> side{0, 0, 0};
-      bool any = false;
-      for (int d = 0; d < D; ++d) {
-        const double dlo = ps.x[i][d] - box_.lo[d], dhi = box_.hi[d] - ps.x[i][d];
-        if (has_wall(d, 0) && dlo < range_ && (dlo <= dhi || !has_wall(d, 1)))
-          side[d] = 1;
-        else if (has_wall(d, 1) && dhi < range_)
-          side[d] = 2;
-        any = any || side[d] != 0;
-      }
-      if (!any) continue;
+      const unsigned near = near_faces(ps.x[i], &side);
+      if (!near) continue;
       // Every non-empty subset of the near faces gives one image (up to 2^D - 1).
-      for (int mask = 1; mask < (1 << D); ++mask) {
+      for (unsigned mask = 1; mask < (1u << D); ++mask) {
+        if (mask & ~near) continue;
         int code = 0, pow3 = 1;
-        bool ok = true;
-        for (int d = 0; d < D; ++d, pow3 *= 3) {
-          if (!(mask & (1 << d))) continue;
-          if (side[d] == 0) {
-            ok = false;
-            break;
-          }
-          code += side[d] * pow3;
-        }
-        if (!ok) continue;
-        const std::size_t k = ps.push_copy(i);
+        for (int d = 0; d < D; ++d, pow3 *= 3)
+          if (mask & (1u << d)) code += side[d] * pow3;
+        ps.copy(i, k);
         for (int d = 0; d < D; ++d) {
-          if (!(mask & (1 << d))) continue;
+          if (!(mask & (1u << d))) continue;
           const double plane = side[d] == 1 ? box_.lo[d] : box_.hi[d];
           ps.x[k][d] = 2.0 * plane - ps.x[k][d];  // thesis eq. 2.31
           if (walls_[2 * d + side[d] - 1] == WallType::no_slip) {
@@ -64,7 +58,8 @@ class MirrorWalls {
           }
         }
         ps.key[k] = ps.id[i] * 32 + static_cast<std::uint64_t>(code);
-        src.push_back(static_cast<std::uint32_t>(i));
+        src[k - n] = static_cast<std::uint32_t>(i);
+        ++k;
       }
     }
   }
@@ -102,6 +97,23 @@ class MirrorWalls {
   }
 
  private:
+  /// Bit d set when x is within range of a wall across axis d (of the nearer wall when both
+  /// are); side[d], if given, is then 1 for the lo face, 2 for the hi face (0: no image).
+  unsigned near_faces(const Vec<D>& x, std::array<int, 3>* side) const {
+    unsigned near = 0;
+    for (int d = 0; d < D; ++d) {
+      const double dlo = x[d] - box_.lo[d], dhi = box_.hi[d] - x[d];
+      int s = 0;
+      if (has_wall(d, 0) && dlo < range_ && (dlo <= dhi || !has_wall(d, 1)))
+        s = 1;
+      else if (has_wall(d, 1) && dhi < range_)
+        s = 2;
+      if (s) near |= 1u << d;
+      if (side) (*side)[d] = s;
+    }
+    return near;
+  }
+
   Box<D> box_;
   std::array<WallType, 6> walls_;
   double range_;
