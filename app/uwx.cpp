@@ -20,6 +20,7 @@
 #include "io/log.hpp"
 #include "io/yaml_reader.hpp"
 #include "stage/bubble_stage.hpp"
+#include "stage/shock_stage.hpp"
 #include "stage/simulation.hpp"
 
 namespace fs = std::filesystem;
@@ -84,7 +85,8 @@ Args parse_args(int argc, char** argv) {
 
 template <int D>
 DtLimits dt_estimate(const CaseConfig& c) {
-  return BubbleStage<D, GaussianKernel<D>>::initial_dt_estimate(c);
+  return c.stage == StageKind::shock ? ShockStage<D, GaussianKernel<D>>::initial_dt_estimate(c)
+                                     : BubbleStage<D, GaussianKernel<D>>::initial_dt_estimate(c);
 }
 
 void print_check(const CaseConfig& c, MPI_Comm comm) {
@@ -107,11 +109,28 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
              c.spacing, with_kernel<2>(c.kernel, [](auto k) { return decltype(k)::name; }), c.h(),
              c.h_over_spacing, c.support_radius()));
   for (const auto& m : c.materials)
-    log_line(comm,
-             strfmt("  material %s: rho0 = %g kg/m^3, Tait c0 = %g m/s, gamma = %g, "
-                    "P0 = %.4g Pa, eta = %g Pa s",
-                    m.name.c_str(), m.density, m.sound_speed, m.gamma,
-                    m.sound_speed * m.sound_speed * m.density / m.gamma, m.dynamic_viscosity));
+    if (m.eos == EosType::jwl)
+      log_line(comm, strfmt("  material %s: JWL, rho0 = %g kg/m^3, A = %g Pa, B = %g Pa, R1 = %g, "
+                            "R2 = %g, omega = %g, e0 = %g J/kg, D = %g m/s",
+                            m.name.c_str(), m.density, m.jwl.A, m.jwl.B, m.jwl.R1, m.jwl.R2,
+                            m.jwl.omega, m.jwl.e0, m.jwl.D));
+    else if (m.eos == EosType::mie_gruneisen)
+      log_line(comm, strfmt("  material %s: Mie-Grueneisen, rho0 = %g kg/m^3, C = %g m/s, "
+                            "S1 = %g, S2 = %g, S3 = %g, gamma0 = %g, a = %g",
+                            m.name.c_str(), m.density, m.mie_gruneisen.C, m.mie_gruneisen.S1,
+                            m.mie_gruneisen.S2, m.mie_gruneisen.S3, m.mie_gruneisen.gamma0,
+                            m.mie_gruneisen.a));
+    else if (m.eos == EosType::polynomial)
+      log_line(comm, strfmt("  material %s: polynomial, rho0 = %g kg/m^3, A1 = %g Pa, A2 = %g Pa, "
+                            "A3 = %g Pa, B0 = %g, B1 = %g",
+                            m.name.c_str(), m.density, m.polynomial.A1, m.polynomial.A2,
+                            m.polynomial.A3, m.polynomial.B0, m.polynomial.B1));
+    else
+      log_line(comm,
+               strfmt("  material %s: rho0 = %g kg/m^3, Tait c0 = %g m/s, gamma = %g, "
+                      "P0 = %.4g Pa, eta = %g Pa s",
+                      m.name.c_str(), m.density, m.sound_speed, m.gamma,
+                      m.sound_speed * m.sound_speed * m.density / m.gamma, m.dynamic_viscosity));
   const DtLimits l = c.dimension == 1   ? dt_estimate<1>(c)
                      : c.dimension == 3 ? dt_estimate<3>(c)
                                         : dt_estimate<2>(c);

@@ -35,6 +35,14 @@ class Decomposition {
     ++partitions_;
   }
 
+  /// Change the halo range (a stage whose support follows a variable h calls it before each
+  /// exchange); the boxes stay. Collective only in that every rank must pass the same range.
+  void set_range(double range) {
+    range_ = range;
+    if (partitions_ > 0) halo_.set_boxes(tree_.boxes(), rank_, range_);
+  }
+  double range() const { return range_; }
+
   int owner(const Vec<D>& x) const { return tree_.owner(x); }
   const Box<D>& box() const { return tree_.boxes()[rank_]; }
   const std::vector<Box<D>>& boxes() const { return tree_.boxes(); }

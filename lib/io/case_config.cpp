@@ -70,12 +70,48 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     MaterialConfig mc;
     mc.name = name;
     mc.density = r.get_number(m, path, "density", positive("kg/m^3"));
-    r.get_choice(m, path, "eos", {"tait"}, "tait");
-    mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
-    mc.gamma =
-        r.get_number(m, path, "gamma", {1.0, 20.0, false, false, "a number in range", ""}, 7.0);
-    mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
-    mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+    const std::string eos =
+        r.get_choice(m, path, "eos", {"tait", "jwl", "mie_gruneisen", "polynomial"}, "tait");
+    if (eos != "tait" && c.stage != StageKind::shock)
+      r.fail(static_cast<const YAML::Node&>(m)["eos"], path + ".eos",
+             "eos: " + eos + " is a shock-stage equation of state (set stage: shock)");
+    if (eos == "tait") {
+      mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
+      mc.gamma =
+          r.get_number(m, path, "gamma", {1.0, 20.0, false, false, "a number in range", ""}, 7.0);
+      mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
+      mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+    } else if (eos == "jwl") {  // defaults: TNT (docs/input.md)
+      mc.eos = EosType::jwl;
+      JwlEos& j = mc.jwl;
+      j.rho0 = mc.density;
+      j.A = r.get_number(m, path, "A", positive("Pa"), j.A);
+      j.B = r.get_number(m, path, "B", any_number("Pa"), j.B);
+      j.R1 = r.get_number(m, path, "R1", positive(""), j.R1);
+      j.R2 = r.get_number(m, path, "R2", positive(""), j.R2);
+      j.omega = r.get_number(m, path, "omega", positive(""), j.omega);
+      j.e0 = r.get_number(m, path, "e0", non_negative("J/kg"), j.e0);
+      j.D = r.get_number(m, path, "detonation_velocity", positive("m/s"), j.D);
+    } else if (eos == "mie_gruneisen") {  // defaults: AWG water (docs/input.md)
+      mc.eos = EosType::mie_gruneisen;
+      MieGruneisenEos& g = mc.mie_gruneisen;
+      g.rho0 = mc.density;
+      g.C = r.get_number(m, path, "C", positive("m/s"), g.C);
+      g.S1 = r.get_number(m, path, "S1", any_number(""), g.S1);
+      g.S2 = r.get_number(m, path, "S2", any_number(""), g.S2);
+      g.S3 = r.get_number(m, path, "S3", any_number(""), g.S3);
+      g.gamma0 = r.get_number(m, path, "gamma0", non_negative(""), g.gamma0);
+      g.a = r.get_number(m, path, "a", non_negative(""), g.a);
+    } else {
+      mc.eos = EosType::polynomial;
+      PolynomialWaterEos& q = mc.polynomial;
+      q.rho0 = mc.density;
+      q.A1 = r.get_number(m, path, "A1", positive("Pa"), q.A1);
+      q.A2 = r.get_number(m, path, "A2", any_number("Pa"), q.A2);
+      q.A3 = r.get_number(m, path, "A3", any_number("Pa"), q.A3);
+      q.B0 = r.get_number(m, path, "B0", non_negative(""), q.B0);
+      q.B1 = r.get_number(m, path, "B1", any_number(""), q.B1);
+    }
     c.materials.push_back(mc);
   }
   if (c.materials.size() > 250) r.fail(mats, "materials", "at most 250 materials");
@@ -147,9 +183,38 @@ void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.viscosity = model == "hu_adams"   ? ViscosityModel::hu_adams
                 : model == "monaghan" ? ViscosityModel::monaghan
                                       : ViscosityModel::none;
-  c.av_alpha = r.get_number(v, "physics.viscosity", "alpha", non_negative(""), 0.05);
-  c.av_beta = r.get_number(v, "physics.viscosity", "beta", non_negative(""), 0.0);
-  c.av_epsilon = r.get_number(v, "physics.viscosity", "epsilon", between(1e-6, 1.0, ""), 0.01);
+  // Shock stage: Monaghan alpha = 1, beta = 10, eps = 0.1 (thesis §2.3.2, DESIGN.md §4).
+  const bool shock = c.stage == StageKind::shock;
+  if (shock && c.viscosity == ViscosityModel::hu_adams)
+    r.fail(static_cast<const YAML::Node&>(v)["model"], "physics.viscosity.model",
+           "the shock stage takes monaghan or none");
+  c.av_alpha = r.get_number(v, "physics.viscosity", "alpha", non_negative(""), shock ? 1.0 : 0.05);
+  c.av_beta = r.get_number(v, "physics.viscosity", "beta", non_negative(""), shock ? 10.0 : 0.0);
+  c.av_epsilon =
+      r.get_number(v, "physics.viscosity", "epsilon", between(1e-6, 1.0, ""), shock ? 0.1 : 0.01);
+}
+
+void read_detonation(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  if (c.stage != StageKind::shock) {
+    if (r.has(root, "detonation"))
+      r.fail(static_cast<const YAML::Node&>(root)["detonation"], "detonation",
+             "only the shock stage has a detonation (set stage: shock)");
+    return;
+  }
+  YAML::Node d = r.get_map(root, "", "detonation", true);
+  c.detonation = r.get_choice(d, "detonation", "mode", {"programmed", "instantaneous"},
+                              "programmed") == "instantaneous"
+                     ? DetonationMode::instantaneous
+                     : DetonationMode::programmed;
+  if (c.detonation == DetonationMode::programmed) {
+    c.detonation_point = r.get_vector(d, "detonation", "point", c.dimension, any_number("m"), c.lo);
+    for (int k = 0; k < c.dimension; ++k)
+      if (c.detonation_point[k] < c.lo[k] || c.detonation_point[k] > c.hi[k])
+        r.fail(static_cast<const YAML::Node&>(d)["point"], "detonation.point",
+               std::string("is outside the domain along ") + kAxes[k]);
+    c.burn_width = r.get_number(d, "detonation", "burn_width", positive(""), 1.5);
+    c.compression_burn = r.get_bool(d, "detonation", "compression_burn", true);
+  }
 }
 
 void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -180,6 +245,7 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.get_number(o, "output", "diagnostics_interval", positive("s"), c.output_interval / 10);
   c.progress_seconds = r.get_number(o, "output", "progress_seconds", positive("s"), 3.0);
   c.dam_front = r.get_bool(o, "output", "dam_front", false);
+  if (c.stage == StageKind::shock) c.energy_csv = r.get_bool(o, "output", "energy", true);
 }
 
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -274,11 +340,16 @@ CaseConfig read_case(YamlReader& r) {
   YAML::Node& root = r.root();
   c.name = r.get_string(root, "", "case");
   c.dimension = static_cast<int>(r.get_integer(root, "", "dimension", 1, 3));
+  // Written to the resolved case only when given, so that bubble-stage cases resolve as before.
+  if (r.has(root, "stage"))
+    c.stage = r.get_choice(root, "", "stage", {"bubble", "shock"}) == "shock" ? StageKind::shock
+                                                                              : StageKind::bubble;
   read_domain(r, root, c);
   read_particles(r, root, c);
   read_materials(r, root, c);
   read_fill(r, root, c);
   read_physics(r, root, c);
+  read_detonation(r, root, c);
   read_time(r, root, c);
   read_decomposition(r, root, c);
   read_output(r, root, c);

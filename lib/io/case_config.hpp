@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "eos/jwl.hpp"
+#include "eos/mie_gruneisen.hpp"
 #include "kernel/kernel.hpp"
 
 namespace uwx {
@@ -20,6 +22,9 @@ enum class WallType { none, free_slip, no_slip };
 enum class DensityModel { summation, continuity };
 enum class ViscosityModel { none, hu_adams, monaghan };
 enum class InitialPressure { zero, hydrostatic };
+enum class StageKind { bubble, shock };
+enum class EosType { tait, jwl, mie_gruneisen, polynomial };
+enum class DetonationMode { programmed, instantaneous };
 
 struct MaterialConfig {
   std::string name;
@@ -28,6 +33,10 @@ struct MaterialConfig {
   double gamma = 7.0;                ///< Tait exponent
   double background_pressure = 0.0;  ///< constant added to the Tait pressure [Pa]
   double dynamic_viscosity = 0.0;    ///< eta [Pa s]
+  EosType eos = EosType::tait;
+  JwlEos jwl;                     ///< eos: jwl (rho0 = density); an explosive of the shock stage
+  MieGruneisenEos mie_gruneisen;  ///< eos: mie_gruneisen (rho0 = density)
+  PolynomialWaterEos polynomial;  ///< eos: polynomial (rho0 = density)
 };
 
 struct FillConfig {
@@ -42,6 +51,7 @@ struct CaseConfig {
   std::string source;  ///< case file path
   std::string name;
   int dimension = 2;
+  StageKind stage = StageKind::bubble;  ///< which solver runs the case
   std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};
   std::array<WallType, 6> walls{};  ///< x_lo, x_hi, y_lo, y_hi, z_lo, z_hi
 
@@ -58,6 +68,12 @@ struct CaseConfig {
   double av_alpha = 0.05, av_beta = 0.0;  ///< Monaghan (2.26-2.28)
   double av_epsilon = 0.01;               ///< eps in the r^2 + (eps h)^2 denominators (2.28, 2.29)
 
+  /// Shock stage: how the explosive (materials with eos: jwl) turns into detonation products.
+  DetonationMode detonation = DetonationMode::programmed;
+  std::array<double, 3> detonation_point{0, 0, 0};  ///< initiation point of the programmed burn
+  double burn_width = 1.5;       ///< programmed-burn ramp width in particle spacings (F1)
+  bool compression_burn = true;  ///< also burn on compression, F2 = (1 - V)/(1 - V_CJ)
+
   double t_end = 1.0;
   double cfl = 0.25;              ///< acoustic: C h/(c+|u|max)
   double force_factor = 0.25;     ///< force: F sqrt(h/|a|max)
@@ -70,7 +86,8 @@ struct CaseConfig {
 
   double output_interval = 0.1;
   double diagnostics_interval = 0.01;
-  bool dam_front = false;  ///< write front.csv (dam-break surge front and column height)
+  bool dam_front = false;   ///< write front.csv (dam-break surge front and column height)
+  bool energy_csv = false;  ///< write energy.csv (shock stage; on by default there)
   double progress_seconds = 3.0;
 
   long checkpoint_interval_steps = 0;  ///< write a checkpoint every this many steps (0: off)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <utility>
 
 #include "io/log.hpp"
@@ -13,28 +12,6 @@
 #include "phys/viscosity.hpp"
 
 namespace uwx {
-
-namespace {
-
-template <int D>
-Box<D> grown(const Box<D>& b, double by) {
-  Box<D> g = b;
-  g.lo.array() -= by;
-  g.hi.array() += by;
-  return g;
-}
-
-template <int D>
-std::string format_vec(const Vec<D>& x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(";
-  for (int d = 0; d < D; ++d) s << (d ? ", " : "") << x[d];
-  s << ")";
-  return s.str();
-}
-
-}  // namespace
 
 template <int D, class Kernel>
 BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
@@ -65,18 +42,11 @@ void BubbleStage<D, Kernel>::init_particles() {
   std::uint64_t next_id = 0;
   for (const auto& f : cfg_.fill) {
     const TaitEos& eos = eos_[f.material_index];
-    std::array<long, 3> n{1, 1, 1};
-    for (int d = 0; d < D; ++d) n[d] = std::lround((f.hi[d] - f.lo[d]) / dx);  // >= 1 (config)
     // Hydrostatic start: p = rho0 g.(x - x_top), x_top the block corner highest against gravity.
     Vec<D> top = make_vec<D>(f.lo);
     for (int d = 0; d < D; ++d)
       if (gravity_[d] < 0) top[d] = f.hi[d];
-    const std::size_t count = static_cast<std::size_t>(n[0] * n[1] * n[2]);
-    for (std::size_t k = 0; k < count; ++k, ++next_id) {
-      std::array<long, 3> ijk{static_cast<long>(k % n[0]), static_cast<long>((k / n[0]) % n[1]),
-                              static_cast<long>(k / (n[0] * n[1]))};
-      Vec<D> x;
-      for (int d = 0; d < D; ++d) x[d] = f.lo[d] + (ijk[d] + 0.5) * dx;
+    for_each_lattice_site<D>(f, dx, [&](const Vec<D>& x) {
       const double p_h = f.initial_pressure == InitialPressure::hydrostatic
                              ? eos.rho0 * gravity_.dot(x - top)
                              : 0.0;
@@ -93,82 +63,30 @@ void BubbleStage<D, Kernel>::init_particles() {
       ps_.mat[i] = static_cast<std::uint8_t>(f.material_index);
       ps_.id[i] = next_id;
       ps_.key[i] = next_id * 32;
-    }
+      ++next_id;
+    });
   }
   ps_.n_owned = ps_.size();
   n_global_ = next_id;
   // Every rank made every site; rank 0's copy cuts the domain (equal weights), then each rank
   // keeps the sites in its own box.
-  const bool root = decomp_.rank() == 0;
-  const std::size_t n_all = root ? ps_.n_owned : 0;
-  decomp_.partition(std::vector<Vec<D>>(ps_.x.begin(), ps_.x.begin() + n_all),
-                    std::vector<double>(n_all, 1.0),
-                    std::vector<std::uint64_t>(ps_.id.begin(), ps_.id.begin() + n_all));
-  if (decomp_.size() > 1) {
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < ps_.n_owned; ++i)
-      if (decomp_.owner(ps_.x[i]) == decomp_.rank()) keep.push_back(i);
-    ps_.permute_owned(keep);
-    ps_.resize(keep.size());
-    ps_.n_owned = keep.size();
-  }
+  keep_own_sites(decomp_, ps_);
 }
 
 template <int D, class Kernel>
 StageState BubbleStage<D, Kernel>::save_state() const {
-  StageState s;
-  s.t = t_;
-  s.step = step_;
-  s.first_dt = first_dt_;
-  s.counters = counters_;
-  unsigned long long sums[3] = {counters_.neighbour_visits, counters_.wall_putbacks,
-                                counters_.migrated};
-  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
-  s.counters.neighbour_visits = sums[0];
-  s.counters.wall_putbacks = sums[1];
-  s.counters.migrated = sums[2];
-  return s;
+  return collect_stage_state(t_, step_, first_dt_, counters_, comm_);
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
-  ps_ = std::move(owned);
-  ps_.clear_ghosts();
-  const unsigned long long n_local = ps_.n_owned;
-  unsigned long long n_all = 0;
-  MPI_Allreduce(&n_local, &n_all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
-  n_global_ = n_all;
-  t_ = state.t;
-  step_ = state.step;
-  first_dt_ = state.first_dt;
-  // Totals on rank 0, so that the sums over the ranks in the summary stay right.
-  counters_ = state.counters;
-  if (decomp_.rank() != 0)
-    counters_.neighbour_visits = counters_.wall_putbacks = counters_.migrated = 0;
-  decomp_.partition(std::vector<Vec<D>>(ps_.x.begin(), ps_.x.begin() + ps_.n_owned),
-                    std::vector<double>(ps_.n_owned, 1.0),
-                    std::vector<std::uint64_t>(ps_.id.begin(), ps_.id.begin() + ps_.n_owned));
-  decomp_.migrate(ps_);
+  restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
+                comm_);
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::rebalance_if_needed() {
-  if (decomp_.size() == 1) return;
-  struct Timer {  // adds the time spent here to the exchange share
-    double& total;
-    double t0 = MPI_Wtime();
-    ~Timer() { total += MPI_Wtime() - t0; }
-  } timer{timers_.exchange_seconds};
-  counters_.migrated += decomp_.migrate(ps_);
-  if (step_ % cfg_.rebalance_every != 0 || !decomp_.needs_rebalance(double(ps_.n_owned))) return;
-  const double before = decomp_.imbalance(double(ps_.n_owned));
-  decomp_.partition(std::vector<Vec<D>>(ps_.x.begin(), ps_.x.begin() + ps_.n_owned),
-                    std::vector<double>(ps_.n_owned, 1.0),
-                    std::vector<std::uint64_t>(ps_.id.begin(), ps_.id.begin() + ps_.n_owned));
-  counters_.migrated += decomp_.migrate(ps_);
-  ++counters_.rebalances;
-  log_line(comm_, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)",
-                         step_, decomp_.size(), before, decomp_.imbalance(double(ps_.n_owned))));
+  migrate_and_rebalance(decomp_, ps_, step_, cfg_.rebalance_every, counters_, timers_, comm_);
 }
 
 template <int D, class Kernel>
@@ -320,51 +238,12 @@ void BubbleStage<D, Kernel>::reorder() {
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::check_state() const {
-  static const char* faces[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
-  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    const char* bad = !ps_.x[i].allFinite()        ? "position"
-                      : !ps_.v[i].allFinite()      ? "velocity"
-                      : !std::isfinite(ps_.rho[i]) ? "density"
-                      : !std::isfinite(ps_.p[i])   ? "pressure"
-                                                   : nullptr;
-    if (bad)
-      throw StateError("step " + std::to_string(step_) + " (t = " + std::to_string(t_) +
-                       " s): particle id " + std::to_string(ps_.id[i]) + " has a non-finite " +
-                       bad + " at x = " + format_vec<D>(start_.x[i]) +
-                       " (the time step may be too large: lower time.cfl)");
-    for (int d = 0; d < D; ++d)
-      for (int s = 0; s < 2; ++s) {
-        const bool out = s == 0 ? ps_.x[i][d] < domain_.lo[d] : ps_.x[i][d] > domain_.hi[d];
-        if (out)
-          throw StateError("step " + std::to_string(step_) + " (t = " + std::to_string(t_) +
-                           " s): particle id " + std::to_string(ps_.id[i]) +
-                           (walls_.has_wall(d, s) ? " escaped through the wall "
-                                                  : " left the domain through the open face ") +
-                           faces[2 * d + s] + " at x = " + format_vec<D>(ps_.x[i]));
-      }
-  }
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::throw_dt_collapse(double dt) const {
-  // Name the particle that sets the limit (largest c + |u| or |a|) on this rank.
-  std::size_t worst = 0;
-  double worst_val = -1;
-  const bool acoustic = dt == dt_limits_.acoustic;
-  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    const double val = acoustic ? ps_.c[i] + ps_.v[i].norm() : acc_[i].norm();
-    if (val > worst_val) {
-      worst_val = val;
-      worst = i;
-    }
-  }
-  throw StateError(strfmt(
-      "step %ld (t = %.6g s): the time step collapsed to %.3g s (first step "
-      "%.3g s); particle id %llu at x = %s has %s = %.4g; the run is unstable "
-      "(try a smaller time.cfl or time.force_factor)",
-      step_, t_, dt, first_dt_, static_cast<unsigned long long>(ps_.n_owned ? ps_.id[worst] : 0),
-      ps_.n_owned ? format_vec<D>(ps_.x[worst]).c_str() : "-",
-      acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]", worst_val));
+  uwx::throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
 }
 
 template <int D, class Kernel>

@@ -5,7 +5,6 @@
 #include <mpi.h>
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "bc/mirror_walls.hpp"
@@ -14,45 +13,18 @@
 #include "eos/tait.hpp"
 #include "io/case_config.hpp"
 #include "nbr/cell_list.hpp"
+#include "stage/stage_common.hpp"
 #include "time/dt_control.hpp"
 #include "time/predictor_corrector.hpp"
 
 namespace uwx {
 
-/// A non-finite value or an escaped particle: names the particle and the step.
-class StateError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Counters for the progress line and the benchmarks.
-struct StageCounters {
-  std::uint64_t evaluations = 0;       ///< force evaluations (two per step)
-  std::uint64_t neighbour_visits = 0;  ///< (i, j) pairs within the support, summed over passes
-  std::uint64_t wall_putbacks = 0;     ///< particles reflected back across a wall
-  std::uint64_t migrated = 0;          ///< particles sent to another rank
-  std::uint64_t rebalances = 0;        ///< ORB re-cuts after the first
-};
-
-/// Wall time split and halo size, for the run summary (not part of the state).
-struct StageTimers {
-  double exchange_seconds = 0.0;  ///< halo exchange and refresh, migration, rebalancing
-  double compute_seconds = 0.0;   ///< ghosts, cell list, density, EOS, forces
-  std::uint64_t halo_ghosts = 0;  ///< halo ghosts received, summed over evaluations
-};
-
-/// What the steps after a checkpoint depend on besides the owned particles (whose storage order
-/// and sharing among ranks do not matter: neighbours are visited in key order on a global grid).
-struct StageState {
-  double t = 0.0;
-  long step = 0;
-  double first_dt = 0.0;   ///< dt of the first step: the dt-collapse guard compares with it
-  StageCounters counters;  ///< totals over the ranks (evaluations, rebalances: per rank, equal)
-};
-
 template <int D, class Kernel>
 class BubbleStage {
  public:
+  using KernelType = Kernel;
+  static constexpr const char* stage_name = "bubble stage";
+
   BubbleStage(const CaseConfig& cfg, MPI_Comm comm);
 
   /// Fill the blocks of the case on the lattice and cut the domain among the ranks; each rank

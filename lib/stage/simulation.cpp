@@ -17,6 +17,7 @@
 #include "io/xdmf.hpp"
 #include "kernel/kernel.hpp"
 #include "stage/bubble_stage.hpp"
+#include "stage/shock_stage.hpp"
 #include "stage/stop_signal.hpp"
 
 namespace uwx {
@@ -110,16 +111,35 @@ void write_text_file(const fs::path& path, const std::string& text, MPI_Comm com
   if (!ok) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
-template <int D, class K>
-RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
+/// The stage's diagnostics CSV: front.csv (bubble stage, output.dam_front) or energy.csv (shock
+/// stage, output.energy).
+template <class Stage>
+constexpr bool kShock = requires(const Stage& s) {
+  s.energy();
+};
+
+template <class Stage>
+bool diagnostics_on(const CaseConfig& cfg) {
+  if constexpr (kShock<Stage>)
+    return cfg.energy_csv;
+  else
+    return cfg.dam_front;
+}
+
+template <int D, class Stage>
+RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   const fs::path out(opt.out_dir);
   const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (DESIGN.md §5)
   const bool restart = !opt.restart_file.empty();
-  BubbleStage<D, K> stage(cfg, comm);
+  using K = typename Stage::KernelType;
+  Stage stage(cfg, comm);
   XdmfSeries series((out / (cfg.name + ".xmf")).string(), comm);
   std::unique_ptr<CsvWriter> front_csv;
-  const std::string csv_path = (out / "front.csv").string();
-  const std::vector<std::string> csv_columns{"t", "front", "height"};
+  const std::string csv_path = (out / (kShock<Stage> ? "energy.csv" : "front.csv")).string();
+  const std::vector<std::string> csv_columns =
+      kShock<Stage> ? std::vector<std::string>{"t",     "kinetic", "internal", "chemical_released",
+                                               "total", "drift"}
+                    : std::vector<std::string>{"t", "front", "height"};
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
   if (restart) {
     Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
@@ -139,20 +159,20 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
       log_line(comm, strfmt("uwx: warning: %zu earlier field files recorded in the checkpoint "
                             "are missing; the index lists the others",
                             left_out));
-    if (cfg.dam_front)
+    if (diagnostics_on<Stage>(cfg))
       front_csv = std::make_unique<CsvWriter>(
           CsvWriter::append(csv_path, csv_columns, comm, ck.meta.csv_bytes));
   } else {
     stage.init_particles();
     stage.evaluate();  // pressure and density of the initial state, for the first output
-    if (cfg.dam_front) front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
+    if (diagnostics_on<Stage>(cfg))
+      front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
   }
   const std::uint64_t n = stage.global_count();
   const long first_step = stage.steps();
-  log_line(comm,
-           strfmt("uwx: %s: %llu particles, %dD, kernel %s, h = %.4g m, bubble stage, %d rank(s)",
-                  cfg.name.c_str(), static_cast<unsigned long long>(n), D, K::name, stage.h(),
-                  stage.decomposition().size()));
+  log_line(comm, strfmt("uwx: %s: %llu particles, %dD, kernel %s, h = %.4g m, %s, %d rank(s)",
+                        cfg.name.c_str(), static_cast<unsigned long long>(n), D, K::name, stage.h(),
+                        Stage::stage_name, stage.decomposition().size()));
   if (restart)
     log_line(comm, strfmt("uwx: restarted from %s: step %ld, t = %.6g s", opt.restart_file.c_str(),
                           first_step, stage.time()));
@@ -160,16 +180,28 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   auto write_output = [&]() {
     const std::string h5 =
         (out / strfmt("%s_%06ld.h5", cfg.name.c_str(), sched.out_index++)).string();
+    ExtraFields extra;
+    if constexpr (kShock<Stage>) extra = stage.output_fields();
     const H5Output content =
-        write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm);
+        write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm, extra);
     series.add_step(stage.time(), h5, content);
     sched.last_out_t = stage.time();
   };
   auto write_diagnostics = [&]() {
-    if (!front_csv) return;
-    const DamFront f =
-        measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
-    front_csv->row({stage.time(), f.front, f.height});
+    if constexpr (kShock<Stage>) {
+      const EnergyBudget e = stage.energy();  // collective
+      if (!front_csv) return;
+      // drift: relative to the chemical energy of the charge (the total at t = 0, when
+      // v = 0 and e = 0 everywhere); relative to the total when there is no explosive.
+      const double ref = e.chemical_total > 0 ? e.chemical_total : 1.0;
+      front_csv->row({stage.time(), e.kinetic, e.internal, e.chemical_released, e.total(),
+                      (e.total() - e.chemical_total) / ref});
+    } else {
+      if (!front_csv) return;
+      const DamFront f =
+          measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
+      front_csv->row({stage.time(), f.front, f.height});
+    }
   };
   std::string checkpoint = opt.restart_file;
   long ckpt_step = restart ? first_step : -1, ckpt_out_index = restart ? sched.out_index : -1;
@@ -287,8 +319,11 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
 
 template <int D>
 RunSummary run_dim(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
-  return with_kernel<D>(cfg.kernel,
-                        [&](auto k) { return run_bubble_stage<D, decltype(k)>(cfg, opt, comm); });
+  return with_kernel<D>(cfg.kernel, [&](auto k) {
+    using K = decltype(k);
+    return cfg.stage == StageKind::shock ? run_stage<D, ShockStage<D, K>>(cfg, opt, comm)
+                                         : run_stage<D, BubbleStage<D, K>>(cfg, opt, comm);
+  });
 }
 
 }  // namespace

@@ -1,0 +1,400 @@
+#include "stage/shock_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <variant>
+
+#include "kernel/kernel.hpp"
+#include "phys/continuity.hpp"
+#include "phys/energy.hpp"
+#include "phys/momentum.hpp"
+#include "phys/viscosity.hpp"
+
+namespace uwx {
+
+namespace {
+
+Eos make_eos(const MaterialConfig& m) {
+  switch (m.eos) {
+    case EosType::jwl:
+      return m.jwl;
+    case EosType::mie_gruneisen:
+      return m.mie_gruneisen;
+    case EosType::polynomial:
+      return m.polynomial;
+    case EosType::tait:
+    default:
+      return TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure};
+  }
+}
+
+/// The JWL parameters of an explosive material, or null.
+const JwlEos* explosive(const Eos& eos) {
+  return std::get_if<JwlEos>(&eos);
+}
+
+}  // namespace
+
+template <int D, class Kernel>
+ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
+    : cfg_(cfg),
+      comm_(comm),
+      kappa_(cfg.h_over_spacing),
+      h_max_(cfg.h()),
+      support_(Kernel::support * cfg.h()),
+      domain_{make_vec<D>(cfg.lo), make_vec<D>(cfg.hi)},
+      grid_box_(grown(domain_, support_)),
+      walls_(domain_, cfg.walls, support_),
+      decomp_(domain_, support_ + cfg.cfl * cfg.h(), cfg.rebalance_threshold, comm),
+      gravity_(make_vec<D>(cfg.gravity)),
+      det_point_(make_vec<D>(cfg.detonation_point)) {
+  for (const auto& m : cfg.materials) {
+    eos_.push_back(make_eos(m));
+    const JwlEos* j = explosive(eos_.back());
+    rho_cj_.push_back(j ? j->cj_density() : 0.0);
+  }
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::init_particles() {
+  const double dx = cfg_.spacing;
+  double cell_volume = 1.0;
+  for (int d = 0; d < D; ++d) cell_volume *= dx;
+  std::uint64_t next_id = 0;
+  for (const auto& f : cfg_.fill) {
+    const Eos& eos = eos_[f.material_index];
+    const double rho0 = reference_density(eos);
+    const bool expl = explosive(eos) != nullptr;
+    for_each_lattice_site<D>(f, dx, [&](const Vec<D>& x) {
+      const std::size_t i = ps_.size();
+      ps_.resize(i + 1);
+      ps_.x[i] = x;
+      ps_.rho[i] = rho0;
+      ps_.m[i] = rho0 * cell_volume;
+      ps_.vol[i] = cell_volume;
+      ps_.e[i] = 0.0;
+      ps_.h[i] = cfg_.h();
+      ps_.phase[i] = static_cast<std::uint8_t>(expl ? Phase::explosive : Phase::water);
+      ps_.mat[i] = static_cast<std::uint8_t>(f.material_index);
+      ps_.id[i] = next_id;
+      ps_.key[i] = next_id * 32;
+      ++next_id;
+    });
+  }
+  ps_.n_owned = ps_.size();
+  n_global_ = next_id;
+  keep_own_sites(decomp_, ps_);
+  if (cfg_.detonation == DetonationMode::instantaneous) burn();
+  eos_pass();
+}
+
+template <int D, class Kernel>
+StageState ShockStage<D, Kernel>::save_state() const {
+  return collect_stage_state(t_, step_, first_dt_, counters_, comm_);
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
+  restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
+                comm_);
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::burn() {
+  // Programmed burn: the front is the sphere (1D: the points, 2D: the circle) of radius D t
+  // about the initiation point; a particle it has reached becomes detonation products and
+  // receives the chemical energy e0 (DESIGN.md §4). With compression_burn, so does a particle
+  // that the arriving wave compresses first (rho > rho0: the beta burn of Wilkins). All at
+  // t = 0 for the instantaneous (constant-volume) detonation.
+  const bool all = cfg_.detonation == DetonationMode::instantaneous;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) continue;
+    const JwlEos* j = explosive(eos_[ps_.mat[i]]);
+    if (!j) continue;
+    const bool reached = (ps_.x[i] - det_point_).norm() <= j->D * t_;
+    const bool compressed = cfg_.compression_burn && ps_.rho[i] > j->rho0;
+    if (all || reached || compressed) {
+      ps_.phase[i] = static_cast<std::uint8_t>(Phase::gas);
+      ps_.e[i] += j->e0;
+    }
+  }
+}
+
+template <int D, class Kernel>
+double ShockStage<D, Kernel>::burn_fraction(std::size_t i, const JwlEos& j) const {
+  // F = max(F1, F2) in [0, 1] (Wilkins 1964; the LS-DYNA programmed burn):
+  //   F1 = (D t - |x - x_det|)/w, w = burn_width * dx, the ramp behind the programmed front;
+  //   F2 = (1 - rho0/rho)/(1 - rho0/rho_CJ), the compression (beta) burn.
+  // The products pressure is F p_JWL; F = 1 once the front has passed by w.
+  if (cfg_.detonation == DetonationMode::instantaneous) return 1.0;
+  const double w = cfg_.burn_width * cfg_.spacing;
+  const double f1 = (j.D * t_ - (ps_.x[i] - det_point_).norm()) / w;
+  const double rho_cj = rho_cj_[ps_.mat[i]];
+  const double f2 =
+      cfg_.compression_burn ? (1.0 - j.rho0 / ps_.rho[i]) / (1.0 - j.rho0 / rho_cj) : 0.0;
+  return std::clamp(std::max(f1, f2), 0.0, 1.0);
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::update_h_and_support() {
+  // h_i = h0 (rho0/rho_i)^(1/D), from the density the particle has now (continuity: this
+  // evaluation's; summation: the last evaluation's).
+  double local = 0.0;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    ps_.h[i] = smoothing_length<D>(kappa_, ps_.m[i], ps_.rho[i]);
+    local = std::max(local, ps_.h[i]);
+  }
+  MPI_Allreduce(&local, &h_max_, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  support_ = Kernel::support * h_max_;  // the largest support 2 h_ij,max * radius/2
+  grid_box_ = grown(domain_, support_);
+  walls_ = MirrorWalls<D>(domain_, cfg_.walls, support_);
+  // Halo range: the support plus the farthest a particle moves in a step (dt |u| <= cfl h).
+  decomp_.set_range(support_ + cfg_.cfl * h_max_);
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::density_pass() {
+  const std::size_t n = ps_.n_owned;
+  if (cfg_.density == DensityModel::continuity) {
+    for (std::size_t i = 0; i < n; ++i) ps_.vol[i] = ps_.m[i] / ps_.rho[i];
+    return;
+  }
+  // Summation density with h_ij (thesis eqs. 2.22-2.24): sigma_i = sum_j W(r_ij, h_ij).
+  const double K = Kernel::support;
+  std::uint64_t visits = 0;
+  for (const std::uint32_t i : cells_.sorted()) {
+    if (i >= n) continue;
+    const double hi = ps_.h[i];
+    const double rq = K * 0.5 * (hi + h_max_);
+    double sigma = 0.0;
+    cells_.for_each_neighbour(ps_.x[i], rq * rq, [&](std::uint32_t j, const Vec<D>&, double r2) {
+      const double w = kernel_.w(r2, 0.5 * (hi + ps_.h[j]));
+      if (w == 0.0) return;
+      sigma += w;
+      ++visits;
+    });
+    ps_.vol[i] = 1.0 / sigma;
+    ps_.rho[i] = ps_.m[i] * sigma;
+  }
+  counters_.neighbour_visits += visits;
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::eos_pass() {
+  // Per particle, from its material (no virtual call, none in the pair loop). Unburnt explosive
+  // is inert (p = 0) until the front reaches it; its sound speed, for the viscosity and the time
+  // step, is that of the products it becomes.
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    const Eos& eos = eos_[ps_.mat[i]];
+    if (ps_.phase[i] == static_cast<std::uint8_t>(Phase::explosive)) {
+      const JwlEos& j = std::get<JwlEos>(eos);
+      ps_.p[i] = 0.0;
+      ps_.c[i] = j.sound_speed(ps_.rho[i], ps_.e[i] + j.e0);
+      continue;
+    }
+    const EosState s = evaluate_eos(eos, ps_.rho[i], ps_.e[i]);
+    const JwlEos* j = explosive(eos);
+    ps_.p[i] = j ? burn_fraction(i, *j) * s.p : s.p;
+    ps_.c[i] = s.c;
+  }
+}
+
+template <int D, class Kernel>
+template <bool Continuity, bool Viscous>
+void ShockStage<D, Kernel>::force_pass_impl() {
+  const std::size_t n = ps_.n_owned;
+  const double K = Kernel::support, eps2 = cfg_.av_epsilon * cfg_.av_epsilon;
+  const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
+  std::uint64_t visits = 0;
+  acc_.resize(n);
+  drho_.resize(n);
+  de_.resize(n);
+  phi_max_.resize(n);
+  const auto& x = ps_.x;
+  const auto& v = ps_.v;
+  for (const std::uint32_t i : cells_.sorted()) {
+    if (i >= n) continue;
+    const Vec<D> vi = v[i];
+    const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
+    const double pv_i = ps_.p[i] * ps_.vol[i] * ps_.vol[i];
+    const double rq = K * 0.5 * (hi + h_max_);
+    Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure (2.25)
+    Vec<D> av = Vec<D>::Zero();     // dv_i/dt from the Monaghan viscosity (2.26)
+    double work = 0.0;              // m_i de_i/dt from pressure (2.25)
+    double heat = 0.0;              // de_i/dt from the viscosity
+    double div = 0.0, phi_max = 0.0;
+    cells_.for_each_neighbour(x[i], rq * rq, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+      const double hij = 0.5 * (hi + ps_.h[j]);
+      const double fac = kernel_.fac(r2, hij);
+      if (fac == 0.0) return;  // outside the pair's support (or the particle itself)
+      ++visits;
+      const double pv = pv_i + ps_.p[j] * ps_.vol[j] * ps_.vol[j];
+      const Vec<D> vij = vi - v[j];
+      const double vx = vij.dot(xij);
+      force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
+      work += pressure_work_term(pv, fac, vx);
+      if constexpr (Viscous) {
+        const double eps2h2 = eps2 * hij * hij;
+        const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
+                                      0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+        if (pi != 0.0) {
+          av -= (ps_.m[j] * pi * fac) * xij;
+          heat += viscous_heating_term(ps_.m[j], pi, fac, vx);
+          phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
+        }
+      }
+      if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
+    });
+    acc_[i] = force / ps_.m[i] + av + gravity_;
+    de_[i] = work / ps_.m[i] + heat;
+    drho_[i] = Continuity ? rho_i * div : 0.0;
+    phi_max_[i] = phi_max;
+  }
+  counters_.neighbour_visits += visits;
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::force_pass() {
+  const bool cont = cfg_.density == DensityModel::continuity;
+  const bool visc = cfg_.viscosity == ViscosityModel::monaghan;
+  if (cont)
+    visc ? force_pass_impl<true, true>() : force_pass_impl<true, false>();
+  else
+    visc ? force_pass_impl<false, true>() : force_pass_impl<false, false>();
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::evaluate() {
+  const double t0 = MPI_Wtime();
+  ps_.clear_ghosts();
+  update_h_and_support();
+  decomp_.halo().exchange(ps_, comm_);  // carries h
+  timers_.halo_ghosts += decomp_.halo().ghost_count();
+  const double t1 = MPI_Wtime();
+  walls_.make_ghosts(ps_, ghost_src_);
+  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
+  density_pass();
+  eos_pass();
+  const double t2 = MPI_Wtime();
+  decomp_.halo().refresh(ps_, comm_);
+  const double t3 = MPI_Wtime();
+  walls_.refresh(ps_, ghost_src_);
+  force_pass();
+  ++counters_.evaluations;
+  timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
+  timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
+}
+
+template <int D, class Kernel>
+DtLimits ShockStage<D, Kernel>::compute_dt() const {
+  // Acoustic limit per particle with the viscous signal speed of Monaghan (1992):
+  //   dt <= C h_i / (c_i + |v_i| + 0.6 (alpha c_i + beta max_j phi_ij)),
+  // and the force limit F sqrt(h_i/|a_i|); the smallest over all particles of all ranks.
+  const double alpha = cfg_.viscosity == ViscosityModel::monaghan ? cfg_.av_alpha : 0.0;
+  const double beta = cfg_.viscosity == ViscosityModel::monaghan ? cfg_.av_beta : 0.0;
+  double local[2] = {std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    const double s = ps_.c[i] + ps_.v[i].norm() + 0.6 * (alpha * ps_.c[i] + beta * phi_max_[i]);
+    if (s > 0) local[0] = std::min(local[0], ps_.h[i] / s);
+    const double a = acc_[i].norm();
+    if (a > 0) local[1] = std::min(local[1], std::sqrt(ps_.h[i] / a));
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, comm_);
+  DtLimits l;
+  l.acoustic = cfg_.cfl * global[0];
+  l.force = cfg_.force_factor * global[1];
+  return l;
+}
+
+template <int D, class Kernel>
+DtLimits ShockStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
+  double c_max = 0;
+  for (const auto& m : cfg.materials) {
+    const Eos eos = make_eos(m);
+    const JwlEos* j = explosive(eos);
+    const double e = j ? j->e0 : 0.0;
+    c_max = std::max(c_max, evaluate_eos(eos, m.density, e).c);
+  }
+  return stable_dt(cfg.h(), c_max, 0.0, 0.0, 0.0,
+                   DtFactors{cfg.viscous_factor, cfg.cfl, cfg.force_factor});
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::reorder() {
+  ps_.clear_ghosts();
+  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
+  ps_.permute_owned(cells_.sorted());
+}
+
+template <int D, class Kernel>
+double ShockStage<D, Kernel>::step() {
+  migrate_and_rebalance(decomp_, ps_, step_, cfg_.rebalance_every, counters_, timers_, comm_);
+  if (step_ % cfg_.reorder_every == 0) reorder();
+  burn();
+  const bool cont = cfg_.density == DensityModel::continuity;
+  const std::size_t n = ps_.n_owned;
+  evaluate();
+  dt_limits_ = compute_dt();
+  const double dt = dt_limits_.dt();
+  if (step_ == 0) first_dt_ = dt;
+  if (!(dt >= 1e-4 * first_dt_))
+    uwx::throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
+  start_.save(ps_);
+  e_start_.assign(ps_.e.begin(), ps_.e.begin() + n);
+  advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
+  for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + 0.5 * dt * de_[i];
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  evaluate();
+  advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
+  for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + dt * de_[i];
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  t_ += dt;
+  ++step_;
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
+  return dt;
+}
+
+template <int D, class Kernel>
+EnergyBudget ShockStage<D, Kernel>::energy() const {
+  double local[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    local[0] += 0.5 * ps_.m[i] * ps_.v[i].squaredNorm();
+    local[1] += ps_.m[i] * ps_.e[i];
+    if (const JwlEos* j = explosive(eos_[ps_.mat[i]])) {
+      local[3] += ps_.m[i] * j->e0;
+      if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) local[2] += ps_.m[i] * j->e0;
+    }
+  }
+  double g[4];
+  MPI_Allreduce(local, g, 4, MPI_DOUBLE, MPI_SUM, comm_);
+  return EnergyBudget{g[0], g[1], g[2], g[3]};
+}
+
+template <int D, class Kernel>
+ExtraFields ShockStage<D, Kernel>::output_fields() const {
+  const std::size_t n = ps_.n_owned;
+  ExtraFields f;
+  f.emplace_back("internal_energy", std::vector<double>(ps_.e.begin(), ps_.e.begin() + n));
+  f.emplace_back("smoothing_length", std::vector<double>(ps_.h.begin(), ps_.h.begin() + n));
+  f.emplace_back("sound_speed", std::vector<double>(ps_.c.begin(), ps_.c.begin() + n));
+  std::vector<double> mat(n);
+  for (std::size_t i = 0; i < n; ++i) mat[i] = ps_.mat[i];
+  f.emplace_back("material", std::move(mat));
+  return f;
+}
+
+template class ShockStage<1, GaussianKernel<1>>;
+template class ShockStage<1, WendlandC2Kernel<1>>;
+template class ShockStage<1, CubicSplineKernel<1>>;
+template class ShockStage<2, GaussianKernel<2>>;
+template class ShockStage<2, WendlandC2Kernel<2>>;
+template class ShockStage<2, CubicSplineKernel<2>>;
+template class ShockStage<3, GaussianKernel<3>>;
+template class ShockStage<3, WendlandC2Kernel<3>>;
+template class ShockStage<3, CubicSplineKernel<3>>;
+
+}  // namespace uwx

@@ -1,0 +1,126 @@
+#pragma once
+// The shock-stage solver (thesis §2.3, §2.5.1, §3.2; DESIGN.md §3-4): compressible SPH with
+// the JWL detonation products and Mie-Grueneisen water, the energy equation, Monaghan artificial
+// viscosity and a variable smoothing length h = h0 (rho0/rho)^(1/D) with symmetric h_ij. The
+// explosive (materials with eos: jwl) is detonated by a programmed burn from an initiation point
+// at its detonation velocity, or all at once (constant-volume detonation).
+//
+// One step: migrate / rebalance, burn, then the modified predictor-corrector of BubbleStage with
+// e advanced alongside v and rho. One evaluation: h from rho, the support from the largest h
+// (cell size, halo range and mirror range follow it), halo, mirror ghosts, cell list, density
+// (summation) or V = m/rho (continuity), the EOS pass (p, c per particle from its material), the
+// halo/mirror refresh, then one gather pair loop for a_i, drho_i/dt and de_i/dt.
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "bc/mirror_walls.hpp"
+#include "core/particles.hpp"
+#include "decomp/decomposition.hpp"
+#include "eos/eos_table.hpp"
+#include "io/case_config.hpp"
+#include "io/hdf5_writer.hpp"
+#include "nbr/cell_list.hpp"
+#include "phys/symmetric_kernel.hpp"
+#include "stage/stage_common.hpp"
+#include "time/dt_control.hpp"
+#include "time/predictor_corrector.hpp"
+
+namespace uwx {
+
+/// Energy of the whole system (summed over the ranks). Detonation moves energy from the
+/// unreleased chemical store into internal energy; total() is conserved.
+struct EnergyBudget {
+  double kinetic = 0.0;            ///< sum m |v|^2/2 [J (per m^(3-D))]
+  double internal = 0.0;           ///< sum m e
+  double chemical_released = 0.0;  ///< sum m e0 over burnt explosive particles
+  double chemical_total = 0.0;     ///< sum m e0 over all explosive particles
+  double total() const { return kinetic + internal + (chemical_total - chemical_released); }
+};
+
+template <int D, class Kernel>
+class ShockStage {
+ public:
+  using KernelType = Kernel;
+  static constexpr const char* stage_name = "shock stage";
+
+  ShockStage(const CaseConfig& cfg, MPI_Comm comm);
+
+  /// Fill the blocks on the lattice (rho = rho0, e = 0, v = 0; the explosive unburnt, or burnt
+  /// at once for detonation.mode: instantaneous) and cut the domain among the ranks.
+  void init_particles();
+  StageState save_state() const;
+  void restore_state(ParticleSet<D> owned, const StageState& state);
+
+  /// One predictor-corrector step (after the burn of the particles the front has reached).
+  double step();
+  /// h, density, pressure, sound speed and the rates at the current positions.
+  void evaluate();
+
+  /// Collective.
+  EnergyBudget energy() const;
+  /// Output fields besides those every stage writes: internal energy, smoothing length,
+  /// sound speed, material index.
+  ExtraFields output_fields() const;
+
+  ParticleSet<D>& particles() { return ps_; }
+  const ParticleSet<D>& particles() const { return ps_; }
+  const std::vector<Vec<D>>& acceleration() const { return acc_; }
+  const std::vector<double>& energy_rate() const { return de_; }
+  double time() const { return t_; }
+  long steps() const { return step_; }
+  const DtLimits& last_dt_limits() const { return dt_limits_; }
+  const StageCounters& counters() const { return counters_; }
+  const StageTimers& timers() const { return timers_; }
+  const Decomposition<D>& decomposition() const { return decomp_; }
+  std::uint64_t global_count() const { return n_global_; }
+  /// Initial smoothing length h0 = h_over_spacing * spacing.
+  double h() const { return cfg_.h(); }
+  /// Largest smoothing length of the last evaluation (all ranks).
+  double h_max() const { return h_max_; }
+  static DtLimits initial_dt_estimate(const CaseConfig& cfg);
+
+ private:
+  void update_h_and_support();
+  void burn();
+  double burn_fraction(std::size_t i, const JwlEos& j) const;
+  void density_pass();
+  void eos_pass();
+  template <bool Continuity, bool Viscous>
+  void force_pass_impl();
+  void force_pass();
+  DtLimits compute_dt() const;
+  void reorder();
+
+  const CaseConfig& cfg_;
+  MPI_Comm comm_;
+  double kappa_;  ///< h = kappa (m/rho)^(1/D)
+  double h_max_ = 0.0, support_ = 0.0;
+  SymmetricKernel<D, Kernel> kernel_;
+  Box<D> domain_, grid_box_;
+  MirrorWalls<D> walls_;
+  Decomposition<D> decomp_;
+  std::vector<Eos> eos_;
+  std::vector<double> rho_cj_;  ///< CJ density per material (explosives; 0 otherwise)
+  Vec<D> gravity_;
+  Vec<D> det_point_;
+
+  ParticleSet<D> ps_;
+  CellList<D> cells_;
+  std::vector<std::uint32_t> ghost_src_;
+  std::vector<Vec<D>> acc_;
+  std::vector<double> drho_, de_, phi_max_;
+  StepStart<D> start_;
+  std::vector<double> e_start_;
+
+  double t_ = 0.0;
+  double first_dt_ = 0.0;
+  long step_ = 0;
+  DtLimits dt_limits_;
+  StageCounters counters_;
+  StageTimers timers_;
+  std::uint64_t n_global_ = 0;
+};
+
+}  // namespace uwx

@@ -1,0 +1,232 @@
+#pragma once
+// Pieces shared by the stage solvers (BubbleStage, ShockStage): the state checks, the
+// dt-collapse message, load balancing, and the checkpoint state of a stage.
+#include <mpi.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bc/mirror_walls.hpp"
+#include "core/particles.hpp"
+#include "decomp/decomposition.hpp"
+#include "io/case_config.hpp"
+#include "io/log.hpp"
+#include "time/dt_control.hpp"
+
+namespace uwx {
+
+/// A non-finite value or an escaped particle: names the particle and the step.
+class StateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Counters for the progress line and the benchmarks.
+struct StageCounters {
+  std::uint64_t evaluations = 0;       ///< force evaluations (two per step)
+  std::uint64_t neighbour_visits = 0;  ///< (i, j) pairs within the support, summed over passes
+  std::uint64_t wall_putbacks = 0;     ///< particles reflected back across a wall
+  std::uint64_t migrated = 0;          ///< particles sent to another rank
+  std::uint64_t rebalances = 0;        ///< ORB re-cuts after the first
+};
+
+/// Wall time split and halo size, for the run summary (not part of the state).
+struct StageTimers {
+  double exchange_seconds = 0.0;  ///< halo exchange and refresh, migration, rebalancing
+  double compute_seconds = 0.0;   ///< ghosts, cell list, density, EOS, forces
+  std::uint64_t halo_ghosts = 0;  ///< halo ghosts received, summed over evaluations
+};
+
+/// What the steps after a checkpoint depend on besides the owned particles (whose storage order
+/// and sharing among ranks do not matter: neighbours are visited in key order on a global grid).
+struct StageState {
+  double t = 0.0;
+  long step = 0;
+  double first_dt = 0.0;   ///< dt of the first step: the dt-collapse guard compares with it
+  StageCounters counters;  ///< totals over the ranks (evaluations, rebalances: per rank, equal)
+};
+
+template <int D>
+Box<D> grown(const Box<D>& b, double by) {
+  Box<D> g = b;
+  g.lo.array() -= by;
+  g.hi.array() += by;
+  return g;
+}
+
+template <int D>
+std::string format_vec(const Vec<D>& x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(";
+  for (int d = 0; d < D; ++d) s << (d ? ", " : "") << x[d];
+  s << ")";
+  return s.str();
+}
+
+/// Calls f(x) for the lattice sites of a fill block (spacing dx, sites at the cell centres), x
+/// fastest, then y, then z.
+template <int D, class F>
+void for_each_lattice_site(const FillConfig& fill, double dx, F&& f) {
+  std::array<long, 3> n{1, 1, 1};
+  for (int d = 0; d < D; ++d) n[d] = std::lround((fill.hi[d] - fill.lo[d]) / dx);  // >= 1
+  const std::size_t count = static_cast<std::size_t>(n[0] * n[1] * n[2]);
+  for (std::size_t k = 0; k < count; ++k) {
+    std::array<long, 3> ijk{static_cast<long>(k % n[0]), static_cast<long>((k / n[0]) % n[1]),
+                            static_cast<long>(k / (n[0] * n[1]))};
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = fill.lo[d] + (ijk[d] + 0.5) * dx;
+    f(x);
+  }
+}
+
+/// The state for a checkpoint (collective: sums the per-rank counters).
+inline StageState collect_stage_state(double t, long step, double first_dt,
+                                      const StageCounters& counters, MPI_Comm comm) {
+  StageState s;
+  s.t = t;
+  s.step = step;
+  s.first_dt = first_dt;
+  s.counters = counters;
+  unsigned long long sums[3] = {counters.neighbour_visits, counters.wall_putbacks,
+                                counters.migrated};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  s.counters.neighbour_visits = sums[0];
+  s.counters.wall_putbacks = sums[1];
+  s.counters.migrated = sums[2];
+  return s;
+}
+
+/// Cut the domain for the owned particles of all ranks (equal weights; collective).
+template <int D>
+void partition_owned(Decomposition<D>& decomp, const ParticleSet<D>& ps) {
+  decomp.partition(std::vector<Vec<D>>(ps.x.begin(), ps.x.begin() + ps.n_owned),
+                   std::vector<double>(ps.n_owned, 1.0),
+                   std::vector<std::uint64_t>(ps.id.begin(), ps.id.begin() + ps.n_owned));
+}
+
+/// Continue from a checkpoint: take `owned` (any share of the saved particles), the saved
+/// state (totals on rank 0), cut the domain and send each particle to its owner (collective).
+template <int D>
+void restore_stage(ParticleSet<D>& ps, ParticleSet<D> owned, const StageState& state,
+                   Decomposition<D>& decomp, double& t, long& step, double& first_dt,
+                   StageCounters& counters, std::uint64_t& n_global, MPI_Comm comm) {
+  ps = std::move(owned);
+  ps.clear_ghosts();
+  const unsigned long long n_local = ps.n_owned;
+  unsigned long long n_all = 0;
+  MPI_Allreduce(&n_local, &n_all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  n_global = n_all;
+  t = state.t;
+  step = state.step;
+  first_dt = state.first_dt;
+  // Totals on rank 0, so that the sums over the ranks in the summary stay right.
+  counters = state.counters;
+  if (decomp.rank() != 0)
+    counters.neighbour_visits = counters.wall_putbacks = counters.migrated = 0;
+  partition_owned(decomp, ps);
+  decomp.migrate(ps);
+}
+
+/// Keep, of every rank's copy of all lattice sites, the sites in this rank's box (after rank
+/// 0's copy cut the domain).
+template <int D>
+void keep_own_sites(Decomposition<D>& decomp, ParticleSet<D>& ps) {
+  const bool root = decomp.rank() == 0;
+  const std::size_t n_all = root ? ps.n_owned : 0;
+  decomp.partition(std::vector<Vec<D>>(ps.x.begin(), ps.x.begin() + n_all),
+                   std::vector<double>(n_all, 1.0),
+                   std::vector<std::uint64_t>(ps.id.begin(), ps.id.begin() + n_all));
+  if (decomp.size() > 1) {
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < ps.n_owned; ++i)
+      if (decomp.owner(ps.x[i]) == decomp.rank()) keep.push_back(i);
+    ps.permute_owned(keep);
+    ps.resize(keep.size());
+    ps.n_owned = keep.size();
+  }
+}
+
+/// Migrate particles that left their box and, every `every` steps when the load is uneven,
+/// re-cut the boxes (collective).
+template <int D>
+void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long step, long every,
+                           StageCounters& counters, StageTimers& timers, MPI_Comm comm) {
+  if (decomp.size() == 1) return;
+  struct Timer {  // adds the time spent here to the exchange share
+    double& total;
+    double t0 = MPI_Wtime();
+    ~Timer() { total += MPI_Wtime() - t0; }
+  } timer{timers.exchange_seconds};
+  counters.migrated += decomp.migrate(ps);
+  if (step % every != 0 || !decomp.needs_rebalance(double(ps.n_owned))) return;
+  const double before = decomp.imbalance(double(ps.n_owned));
+  partition_owned(decomp, ps);
+  counters.migrated += decomp.migrate(ps);
+  ++counters.rebalances;
+  log_line(comm, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)", step,
+                        decomp.size(), before, decomp.imbalance(double(ps.n_owned))));
+}
+
+/// Throw StateError for the first owned particle with a non-finite state or outside the domain.
+/// `x_start` are the positions at the start of the step (named in the message).
+template <int D>
+void check_particles(const ParticleSet<D>& ps, const std::vector<Vec<D>>& x_start,
+                     const Box<D>& domain, const MirrorWalls<D>& walls, long step, double t) {
+  static const char* faces[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const char* bad = !ps.x[i].allFinite()        ? "position"
+                      : !ps.v[i].allFinite()      ? "velocity"
+                      : !std::isfinite(ps.rho[i]) ? "density"
+                      : !std::isfinite(ps.p[i])   ? "pressure"
+                      : !std::isfinite(ps.e[i])   ? "internal energy"
+                                                  : nullptr;
+    if (bad)
+      throw StateError("step " + std::to_string(step) + " (t = " + std::to_string(t) +
+                       " s): particle id " + std::to_string(ps.id[i]) + " has a non-finite " + bad +
+                       " at x = " + format_vec<D>(x_start[i]) +
+                       " (the time step may be too large: lower time.cfl)");
+    for (int d = 0; d < D; ++d)
+      for (int s = 0; s < 2; ++s) {
+        const bool out = s == 0 ? ps.x[i][d] < domain.lo[d] : ps.x[i][d] > domain.hi[d];
+        if (out)
+          throw StateError("step " + std::to_string(step) + " (t = " + std::to_string(t) +
+                           " s): particle id " + std::to_string(ps.id[i]) +
+                           (walls.has_wall(d, s) ? " escaped through the wall "
+                                                 : " left the domain through the open face ") +
+                           faces[2 * d + s] + " at x = " + format_vec<D>(ps.x[i]));
+      }
+  }
+}
+
+/// The dt-collapse error, naming the particle on this rank that sets the limit (largest
+/// c + |u| or |a|).
+template <int D>
+[[noreturn]] void throw_dt_collapse(const ParticleSet<D>& ps, const std::vector<Vec<D>>& acc,
+                                    double dt, const DtLimits& limits, long step, double t,
+                                    double first_dt) {
+  std::size_t worst = 0;
+  double worst_val = -1;
+  const bool acoustic = dt == limits.acoustic;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const double val = acoustic ? ps.c[i] + ps.v[i].norm() : acc[i].norm();
+    if (val > worst_val) {
+      worst_val = val;
+      worst = i;
+    }
+  }
+  throw StateError(
+      strfmt("step %ld (t = %.6g s): the time step collapsed to %.3g s (first step "
+             "%.3g s); particle id %llu at x = %s has %s = %.4g; the run is unstable "
+             "(try a smaller time.cfl or time.force_factor)",
+             step, t, dt, first_dt, static_cast<unsigned long long>(ps.n_owned ? ps.id[worst] : 0),
+             ps.n_owned ? format_vec<D>(ps.x[worst]).c_str() : "-",
+             acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]", worst_val));
+}
+
+}  // namespace uwx
