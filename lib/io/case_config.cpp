@@ -206,15 +206,15 @@ void read_detonation(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                               "programmed") == "instantaneous"
                      ? DetonationMode::instantaneous
                      : DetonationMode::programmed;
-  if (c.detonation == DetonationMode::programmed) {
-    c.detonation_point = r.get_vector(d, "detonation", "point", c.dimension, any_number("m"), c.lo);
-    for (int k = 0; k < c.dimension; ++k)
-      if (c.detonation_point[k] < c.lo[k] || c.detonation_point[k] > c.hi[k])
-        r.fail(static_cast<const YAML::Node&>(d)["point"], "detonation.point",
-               std::string("is outside the domain along ") + kAxes[k]);
-    c.burn_width = r.get_number(d, "detonation", "burn_width", positive(""), 1.5);
-    c.compression_burn = r.get_bool(d, "detonation", "compression_burn", true);
-  }
+  // Read in both modes (the instantaneous one ignores them), so that a case switches modes with
+  // one --set.
+  c.detonation_point = r.get_vector(d, "detonation", "point", c.dimension, any_number("m"), c.lo);
+  for (int k = 0; k < c.dimension; ++k)
+    if (c.detonation_point[k] < c.lo[k] || c.detonation_point[k] > c.hi[k])
+      r.fail(static_cast<const YAML::Node&>(d)["point"], "detonation.point",
+             std::string("is outside the domain along ") + kAxes[k]);
+  c.burn_width = r.get_number(d, "detonation", "burn_width", positive(""), 1.5);
+  c.compression_burn = r.get_bool(d, "detonation", "compression_burn", true);
 }
 
 void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {

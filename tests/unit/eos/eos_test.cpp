@@ -124,9 +124,9 @@ TEST(PolynomialWaterEos, HandValues) {
 }
 
 TEST(EosTable, VisitGivesTheMaterialsValues) {
-  const Eos table[3] = {TaitEos{1000.0, 50.0, 7.0, 0.0}, JwlEos{}, MieGruneisenEos{}};
-  EXPECT_NEAR(evaluate_eos(table[0], 1010.0, 5.0).p,
-              TaitEos{1000.0, 50.0, 7.0, 0.0}.pressure(1010.0), 1e-9);
+  const TaitEos tait{1000.0, 50.0, 7.0, 0.0};
+  const Eos table[3] = {tait, JwlEos{}, MieGruneisenEos{}};
+  EXPECT_DOUBLE_EQ(evaluate_eos(table[0], 1010.0, 5.0).p, tait.pressure(1010.0));
   EXPECT_DOUBLE_EQ(evaluate_eos(table[1], 1630.0, 4.29e6).p, JwlEos{}.pressure(1630.0, 4.29e6));
   EXPECT_DOUBLE_EQ(evaluate_eos(table[2], 1100.0, 0.0).c,
                    MieGruneisenEos{}.sound_speed(1100.0, 0.0));
