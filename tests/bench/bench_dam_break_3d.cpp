@@ -83,14 +83,6 @@ std::uint64_t state_hash(const std::vector<double>& s) {
   return h;
 }
 
-template <int D>
-uwx::Box<D> grown(const uwx::Box<D>& b, double by) {
-  uwx::Box<D> g = b;
-  g.lo.array() -= by;
-  g.hi.array() += by;
-  return g;
-}
-
 // Best-of-`reps` seconds of f().
 template <class F>
 double best_time(int reps, F&& f) {
@@ -110,7 +102,7 @@ void breakdown(uwx::BubbleStage<D, uwx::GaussianKernel<D>>& stage, const uwx::Ca
   const int reps = 5;
   const double support = uwx::GaussianKernel<D>::support * cfg.h();
   const uwx::Box<D> domain{uwx::make_vec<D>(cfg.lo), uwx::make_vec<D>(cfg.hi)};
-  const uwx::Box<D> grid_box = grown(domain, support);
+  const uwx::Box<D> grid_box = uwx::grown(domain, support);
   const uwx::MirrorWalls<D> walls(domain, cfg.walls, support);
   uwx::ParticleSet<D> ps = stage.particles();
   ps.clear_ghosts();
