@@ -1,6 +1,7 @@
 // The same case on any number of ranks gives bitwise the same particles: a small 3D and 2D dam
-// break run for 200 steps on MPI_COMM_WORLD is compared, particle by particle (sorted by id),
-// with the same run on rank 0 alone.
+// break run for 200 steps, and a 1D TNT-water shock tube (shock stage: variable h, burn) for 1200,
+// on MPI_COMM_WORLD are compared, particle by particle (sorted by id), with the same run on rank
+// 0 alone.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -13,6 +14,7 @@
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
 #include "stage/bubble_stage.hpp"
+#include "stage/shock_stage.hpp"
 
 namespace uwx {
 
@@ -47,13 +49,29 @@ physics:
 time: {end: 1.0}
 )";
 
+const char* kShock1D = R"(case: tw1
+dimension: 1
+stage: shock
+domain: {lo: [0], hi: [0.2]}
+particles: {spacing: 5.0e-4}
+materials:
+  tnt: {eos: jwl, density: 1630}
+  water: {eos: mie_gruneisen, density: 1000}
+fill:
+  - {material: tnt, lo: [0], hi: [0.1]}
+  - {material: water, lo: [0.1], hi: [0.2]}
+detonation: {point: [0.0]}
+time: {end: 1.0e-4}
+decomposition: {rebalance_every: 5}
+)";
+
 /// Run `steps` steps on `comm`; rank 0 of comm returns every particle, sorted by id.
-template <int D, class K>
+template <int D, class Stage>
 std::vector<PackedParticle<D>> run(const char* text, long steps, MPI_Comm comm, double* t_out,
                                    StageCounters* counters) {
   YamlReader r = YamlReader::from_string(text, "case.yaml");
   const CaseConfig cfg = read_case(r);
-  BubbleStage<D, K> stage(cfg, comm);
+  Stage stage(cfg, comm);
   stage.init_particles();
   for (long s = 0; s < steps; ++s) stage.step();
   *t_out = stage.time();
@@ -79,18 +97,18 @@ std::vector<PackedParticle<D>> run(const char* text, long steps, MPI_Comm comm, 
   return all;
 }
 
-template <int D, class K>
+template <int D, class Stage>
 void expect_rank_independent(const char* text, long steps) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   double t_par = 0, t_ser = 0;
   StageCounters c_par, c_ser;
-  const auto par = run<D, K>(text, steps, MPI_COMM_WORLD, &t_par, &c_par);
+  const auto par = run<D, Stage>(text, steps, MPI_COMM_WORLD, &t_par, &c_par);
   unsigned long long migrated = c_par.migrated, migrated_all = 0;
   MPI_Reduce(&migrated, &migrated_all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
   if (rank == 0) {
-    const auto ser = run<D, K>(text, steps, MPI_COMM_SELF, &t_ser, &c_ser);
+    const auto ser = run<D, Stage>(text, steps, MPI_COMM_SELF, &t_ser, &c_ser);
     ASSERT_EQ(par.size(), ser.size());
     EXPECT_EQ(t_par, t_ser);
     std::size_t differ = 0;
@@ -114,11 +132,17 @@ void expect_rank_independent(const char* text, long steps) {
 }  // namespace
 
 TEST(RankIndependence, DamBreak3DBitwise) {
-  expect_rank_independent<3, GaussianKernel<3>>(kCase3D, 200);
+  expect_rank_independent<3, BubbleStage<3, GaussianKernel<3>>>(kCase3D, 200);
 }
 
 TEST(RankIndependence, DamBreak2DSummationHuAdamsBitwise) {
-  expect_rank_independent<2, WendlandC2Kernel<2>>(kCase2D, 200);
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(kCase2D, 200);
+}
+
+TEST(RankIndependence, ShockTube1DBitwise) {
+  // 1200 steps (t = 19 us): the wave has crossed the TNT and the interface, particles have
+  // migrated across the cuts.
+  expect_rank_independent<1, ShockStage<1, GaussianKernel<1>>>(kShock1D, 1200);
 }
 
 }  // namespace uwx
