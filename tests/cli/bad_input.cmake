@@ -195,6 +195,16 @@ uwx_bad_input(duplicate_key
   EDIT "    sound_speed: 20\n" "    sound_speed: 20\n    density: 5\n"
   EXPECT "case.yaml:13: materials.water.density: duplicate key (first given at line 11)")
 
+uwx_bad_input(shock_eos_in_bubble_stage
+  EDIT "    sound_speed: 20\n" "    eos: jwl\n"
+  EXPECT "case.yaml:12: materials.water.eos: eos: jwl is a shock-stage equation of state (set stage: shock)")
+uwx_bad_input(detonation_in_bubble_stage
+  EDIT "time:\n" "detonation: {mode: programmed}\ntime:\n"
+  EXPECT "case.yaml:17: detonation: only the shock stage has a detonation (set stage: shock)")
+uwx_bad_input(unknown_stage
+  EDIT "dimension: 2\n" "dimension: 2\nstage: shok\n"
+  EXPECT "case.yaml:3: stage: expected one of bubble, shock, got \"shok\"")
+
 # Values.
 uwx_bad_input(not_a_number
   EDIT "density: 1000" "density: abc"
