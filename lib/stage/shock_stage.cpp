@@ -147,7 +147,7 @@ void ShockStage<D, Kernel>::update_h_and_support() {
     local = std::max(local, ps_.h[i]);
   }
   MPI_Allreduce(&local, &h_max_, 1, MPI_DOUBLE, MPI_MAX, comm_);
-  support_ = Kernel::support * h_max_;  // the largest support 2 h_ij,max * radius/2
+  support_ = Kernel::support * h_max_;  // the largest support: radius * max h_ij = radius * max h
   grid_box_ = grown(domain_, support_);
   walls_ = MirrorWalls<D>(domain_, cfg_.walls, support_);
   // Halo range: the support plus the farthest a particle moves in a step (dt |u| <= cfl h).
