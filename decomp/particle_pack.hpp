@@ -13,6 +13,7 @@ struct PackedParticle {
   double x[D], v[D];
   double m, rho, vol, p, e, h, c;
   std::uint64_t id, key;
+  std::uint32_t cost;
   std::uint8_t phase, mat;
 };
 
@@ -33,6 +34,7 @@ PackedParticle<D> pack(const ParticleSet<D>& ps, std::size_t i) {
   q.c = ps.c[i];
   q.id = ps.id[i];
   q.key = ps.key[i];
+  q.cost = ps.cost[i];
   q.phase = ps.phase[i];
   q.mat = ps.mat[i];
   return q;
@@ -54,6 +56,7 @@ void unpack(const PackedParticle<D>& q, ParticleSet<D>& ps, std::size_t k) {
   ps.c[k] = q.c;
   ps.id[k] = q.id;
   ps.key[k] = q.key;
+  ps.cost[k] = q.cost;
   ps.phase[k] = q.phase;
   ps.mat[k] = q.mat;
 }

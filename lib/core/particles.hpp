@@ -27,6 +27,7 @@ struct ParticleSet {
   std::vector<std::uint8_t> mat;    ///< material index into the stage's material table
   std::vector<std::uint64_t> id;    ///< global id, never reused
   std::vector<std::uint64_t> key;   ///< neighbour-order key: id * 32 + image code (ghosts)
+  std::vector<std::uint32_t> cost;  ///< neighbours visited in the last force pass (ORB weight)
 
   std::size_t n_owned = 0;  ///< particles this rank owns; the rest are ghosts
 
@@ -47,6 +48,7 @@ struct ParticleSet {
     mat.resize(n, 0);
     id.resize(n, 0);
     key.resize(n, 0);
+    cost.resize(n, 0);
   }
 
   /// Drop all ghosts, keeping the owned particles.
@@ -75,6 +77,7 @@ struct ParticleSet {
     mat[dst] = mat[src];
     id[dst] = id[src];
     key[dst] = key[src];
+    cost[dst] = cost[src];
   }
 
   /// Apply a permutation to the owned particles: new[k] = old[perm[k]].
@@ -93,6 +96,7 @@ struct ParticleSet {
     permute(mat, perm);
     permute(id, perm);
     permute(key, perm);
+    permute(cost, perm);
   }
 
  private:

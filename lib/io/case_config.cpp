@@ -171,6 +171,10 @@ void read_decomposition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.get_number(m, "decomposition", "rebalance_threshold",
                    {1.0, 1e300, true, false, "a number greater than 1", ""}, 1.1);
   c.rebalance_every = r.get_integer(m, "decomposition", "rebalance_every", 1, 1000000, 20);
+  c.orb_weights = r.get_choice(m, "decomposition", "weights", {"neighbours", "uniform"},
+                               "neighbours") == "neighbours"
+                      ? OrbWeights::neighbours
+                      : OrbWeights::uniform;
 }
 
 void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {

@@ -20,6 +20,7 @@ enum class WallType { none, free_slip, no_slip };
 enum class DensityModel { summation, continuity };
 enum class ViscosityModel { none, hu_adams, monaghan };
 enum class InitialPressure { zero, hydrostatic };
+enum class OrbWeights { neighbours, uniform };
 
 struct MaterialConfig {
   std::string name;
@@ -65,6 +66,7 @@ struct CaseConfig {
   long max_steps = 0;             ///< 0: unlimited
   long reorder_every = 20;        ///< steps between cache reorderings of the particles
 
+  OrbWeights orb_weights = OrbWeights::neighbours;  ///< what a particle weighs in the ORB cut
   double rebalance_threshold = 1.1;  ///< re-cut the ORB boxes when max/mean load exceeds it
   long rebalance_every = 20;         ///< steps between load checks
 

@@ -160,15 +160,37 @@ void BubbleStage<D, Kernel>::rebalance_if_needed() {
     ~Timer() { total += MPI_Wtime() - t0; }
   } timer{timers_.exchange_seconds};
   counters_.migrated += decomp_.migrate(ps_);
-  if (step_ % cfg_.rebalance_every != 0 || !decomp_.needs_rebalance(double(ps_.n_owned))) return;
-  const double before = decomp_.imbalance(double(ps_.n_owned));
-  decomp_.partition(std::vector<Vec<D>>(ps_.x.begin(), ps_.x.begin() + ps_.n_owned),
-                    std::vector<double>(ps_.n_owned, 1.0),
+  if (step_ % cfg_.rebalance_every != 0) return;
+  const std::vector<double> w = load_weights();
+  const double load = std::accumulate(w.begin(), w.end(), 0.0);
+  if (!decomp_.needs_rebalance(load)) return;
+  const double before = decomp_.imbalance(load);
+  // A re-cut that could not get below the threshold (the cuts lie between distinct coordinates)
+  // is not repeated until the load has drifted 1 % further.
+  if (before <= 1.01 * last_cut_imbalance_) return;
+  decomp_.partition(std::vector<Vec<D>>(ps_.x.begin(), ps_.x.begin() + ps_.n_owned), w,
                     std::vector<std::uint64_t>(ps_.id.begin(), ps_.id.begin() + ps_.n_owned));
   counters_.migrated += decomp_.migrate(ps_);
   ++counters_.rebalances;
+  const std::vector<double> w_after = load_weights();
+  const double after = decomp_.imbalance(std::accumulate(w_after.begin(), w_after.end(), 0.0));
+  last_cut_imbalance_ = after;
   log_line(comm_, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)",
-                         step_, decomp_.size(), before, decomp_.imbalance(double(ps_.n_owned))));
+                         step_, decomp_.size(), before, after));
+}
+
+template <int D, class Kernel>
+std::vector<double> BubbleStage<D, Kernel>::load_weights() const {
+  // The cost of a particle is its neighbour count in the last force pass (issue 3 item 1); before
+  // the first pass (after the start or a restart) every particle weighs the same.
+  std::vector<double> w(ps_.n_owned, 1.0);
+  if (cfg_.orb_weights == OrbWeights::uniform) return w;
+  unsigned long long counted = 0;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) counted += ps_.cost[i] > 0;
+  MPI_Allreduce(MPI_IN_PLACE, &counted, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
+  if (counted < n_global_) return w;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) w[i] = double(ps_.cost[i]);
+  return w;
 }
 
 template <int D, class Kernel>
@@ -214,6 +236,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
     Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
     Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
     double div = 0.0;
+    const std::uint64_t visits_before = visits;
     cells_.for_each_neighbour(x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       const double fac = kernel_.fac_r2(r2);
@@ -230,6 +253,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
       }
       if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
     });
+    ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before);
     acc_[i] = force / ps_.m[i] + av + gravity_;
     drho_[i] = Continuity ? rho_i * div : 0.0;
   }

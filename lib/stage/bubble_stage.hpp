@@ -96,6 +96,7 @@ class BubbleStage {
   DtLimits compute_dt() const;
   void reorder();
   void rebalance_if_needed();
+  std::vector<double> load_weights() const;  ///< ORB weights of the owned particles
   void check_state() const;
   [[noreturn]] void throw_dt_collapse(double dt) const;
 
@@ -124,6 +125,7 @@ class BubbleStage {
   StageCounters counters_;
   StageTimers timers_;
   std::uint64_t n_global_ = 0;
+  double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 };
 
 }  // namespace uwx
