@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "io/yaml_reader.hpp"
 
@@ -186,10 +187,36 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.dam_front = r.get_bool(o, "output", "dam_front", false);
 }
 
+/// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
+void read_checkpoint_every(YamlReader& r, YAML::Node& k, CaseConfig& c) {
+  if (!r.has(k, "every")) k["every"] = "off";
+  const std::string text = r.get_string(k, "checkpoint", "every");
+  const auto bad = [&](const std::string& why) {
+    r.fail(k["every"], "checkpoint.every",
+           why + " (expected \"<n> steps\", \"<t> s\" of simulated time, or \"off\"; got \"" +
+               text + "\")");
+  };
+  if (text == "off") return;
+  std::istringstream in(text);
+  double value = 0;
+  std::string unit, rest;
+  if (!(in >> value)) bad("not a number with a unit");
+  if (!(in >> unit)) bad("the unit is missing");
+  if (in >> rest) bad("unexpected text after the unit");
+  if (!(std::isfinite(value) && value > 0)) bad("must be positive");
+  if (unit == "steps" || unit == "step") {
+    if (value != std::floor(value) || value > 1e12) bad("the step count must be a whole number");
+    c.checkpoint_every_steps = static_cast<long>(value);
+  } else if (unit == "s") {
+    c.checkpoint_every_time = value;
+  } else {
+    bad("unknown unit \"" + unit + "\"");
+  }
+}
+
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node k = r.get_map(root, "", "checkpoint", true);
-  c.checkpoint_interval_steps =
-      r.get_integer(k, "checkpoint", "interval_steps", 0, 1000000000000L, 0);
+  read_checkpoint_every(r, k, c);
   c.checkpoint_wall_seconds = r.get_number(k, "checkpoint", "wall_seconds", non_negative("s"), 0);
   c.checkpoint_keep = r.get_integer(k, "checkpoint", "keep", 1, 1000000, 2);
 }

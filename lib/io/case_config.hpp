@@ -75,7 +75,8 @@ struct CaseConfig {
   bool dam_front = false;  ///< write front.csv (dam-break surge front and column height)
   double progress_seconds = 3.0;
 
-  long checkpoint_interval_steps = 0;  ///< write a checkpoint every this many steps (0: off)
+  long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)
+  double checkpoint_every_time = 0;    ///< ... or every this much simulated time [s] (0: off)
   double checkpoint_wall_seconds = 0;  ///< ... or this long after the last one (0: off)
   long checkpoint_keep = 2;            ///< newest checkpoints kept in the output folder
 

@@ -26,6 +26,12 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+/// Whether (t0, t1] holds a whole multiple of `every` (a function of the times alone, so a
+/// restarted run writes its checkpoints at the same steps as the uninterrupted one).
+bool crossed_multiple(double t0, double t1, double every) {
+  return std::floor(t1 / every * (1 + 1e-12)) > std::floor(t0 / every * (1 + 1e-12));
+}
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -200,6 +206,7 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   bool stopped = false;
   while (stage.time() < cfg.t_end * (1 - 1e-12) &&
          (cfg.max_steps == 0 || stage.steps() < cfg.max_steps)) {
+    const double t_before = stage.time();
     const double dt = stage.step();
     if (stage.time() >= sched.next_diag * (1 - 1e-9)) {
       write_diagnostics();
@@ -216,7 +223,9 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
                         seconds_since(last_ckpt_wall) >= cfg.checkpoint_wall_seconds};
     MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
     const bool every =
-        cfg.checkpoint_interval_steps > 0 && stage.steps() % cfg.checkpoint_interval_steps == 0;
+        (cfg.checkpoint_every_steps > 0 && stage.steps() % cfg.checkpoint_every_steps == 0) ||
+        (cfg.checkpoint_every_time > 0 &&
+         crossed_multiple(t_before, stage.time(), cfg.checkpoint_every_time));
     if (flags[0] || flags[1] || every) write_ckpt();
     if (flags[0]) {
       stopped = true;

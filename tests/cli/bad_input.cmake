@@ -285,6 +285,12 @@ uwx_bad_input(two_case_files CMDLINE case.yaml case.yaml -o out
   EXPECT "more than one case file given")
 
 # The output folder holds an earlier run: refused without --overwrite, its files untouched.
+uwx_bad_input(checkpoint_every_without_unit EDIT "  interval: 0.005" "  interval: 0.005\ncheckpoint:\n  every: 100"
+  EXPECT "case.yaml:23: checkpoint.every: the unit is missing" "\"<n> steps\"")
+uwx_bad_input(checkpoint_every_unknown_unit ARGS --set "checkpoint.every=10 minutes"
+  EXPECT "--set checkpoint.every: unknown unit \"minutes\"")
+uwx_bad_input(checkpoint_every_fractional_steps ARGS --set "checkpoint.every=2.5 steps"
+  EXPECT "checkpoint.every: the step count must be a whole number")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 

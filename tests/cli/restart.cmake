@@ -36,7 +36,7 @@ function(newest_checkpoint dir outvar)
 endfunction()
 
 # 1. The first part of the run.
-uwx("${case}" --set time.end=0.05 --set checkpoint.interval_steps=100 --quiet -o "${run}")
+uwx("${case}" --set time.end=0.05 --set "checkpoint.every=100 steps" --quiet -o "${run}")
 if(NOT rc EQUAL 0)
   fail("the first run exited ${rc}\nstdout: ${out}\nstderr: ${err}")
 endif()
@@ -87,7 +87,7 @@ expect_refused(corrupt "checkpoint '${WORK}/corrupt\\.h5'"
                "${case}" --restart "${WORK}/corrupt.h5" -o "${run}" --quiet)
 
 # 3. The restart, into the checkpoint's folder (the default) without --overwrite.
-uwx("${case}" --set time.end=0.1 --set checkpoint.interval_steps=100 --restart "${ck}" --quiet)
+uwx("${case}" --set time.end=0.1 --set "checkpoint.every=100 steps" --restart "${ck}" --quiet)
 if(NOT rc EQUAL 0)
   fail("the restart exited ${rc}\nstdout: ${out}\nstderr: ${err}")
 endif()
@@ -171,5 +171,18 @@ list(GET steps 1 s1)
 math(EXPR next "${s0} + 1")
 if(NOT next EQUAL s1)
   fail("checkpoint.wall_seconds: the checkpoints are not of consecutive steps: ${cks}")
+endif()
+
+# 7. checkpoint.every in simulated time: one checkpoint after the step that crosses each multiple
+# of 0.01 s (0.01, 0.02; the one at the end is the final checkpoint), none in between.
+uwx("${case}" --set time.end=0.03 --set "checkpoint.every=0.01 s" --set checkpoint.keep=100
+    --quiet -o "${WORK}/every")
+if(NOT rc EQUAL 0)
+  fail("the checkpoint.every run exited ${rc}\nstdout: ${out}\nstderr: ${err}")
+endif()
+file(GLOB cks RELATIVE "${WORK}/every" "${WORK}/every/checkpoint_*.h5")
+list(LENGTH cks n)
+if(NOT n EQUAL 3)
+  fail("checkpoint.every=0.01 s to t = 0.03 s: expected 3 checkpoints, found ${cks}")
 endif()
 message("ok   restart")

@@ -164,7 +164,7 @@ fill:
   - {material: water, lo: [0, 0], hi: [1, 1]}
 time: {end: 1, cfl: 0.25, max_steps: 0}
 output: {interval: 0.1}
-checkpoint: {interval_steps: 0, keep: 2}
+checkpoint: {every: off, keep: 2}
 )";
 
 std::string difference(const std::string& now) {
@@ -185,7 +185,7 @@ TEST(RestartConfig, RunLengthOutputAndCheckpointKeysMayChange) {
   EXPECT_EQ(
       difference(edited("output: {interval: 0.1}", "output: {interval: 0.2, dam_front: true}")),
       "");
-  EXPECT_EQ(difference(edited("interval_steps: 0, keep: 2", "wall_seconds: 60")), "");
+  EXPECT_EQ(difference(edited("every: off, keep: 2", "wall_seconds: 60")), "");
   EXPECT_EQ(difference(edited("cfl: 0.25", "cfl: 0.250")), "");  // the same number
 }
 
