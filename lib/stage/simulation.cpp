@@ -9,6 +9,7 @@
 #include <system_error>
 #include <utility>
 
+#include "decomp/particle_pack.hpp"
 #include "diag/dam_front.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
@@ -115,6 +116,10 @@ void write_text_file(const fs::path& path, const std::string& text, MPI_Comm com
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
   if (!ok) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
+
+/// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
+template <int D>
+constexpr double kHaloBytesPerGhost = sizeof(PackedParticle<D>) + sizeof(PackedRefresh);
 
 template <int D, class K>
 RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
@@ -287,9 +292,10 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
     log_line(comm,
              strfmt("uwx: %d ranks: %llu particle migrations, %llu rebalances; per rank: "
                     "exchange %.2f s (max %.2f), compute %.2f s (max %.2f), "
-                    "%.0f halo ghosts per evaluation (max %.0f)",
+                    "%.0f halo ghosts per evaluation (max %.0f, %.2f MB received)",
                     P, totals[1], static_cast<unsigned long long>(stage.counters().rebalances),
-                    sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2]));
+                    sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2],
+                    sum[2] / P * kHaloBytesPerGhost<D> * 1e-6));
   }
   return s;
 }
