@@ -1,3 +1,5 @@
 add_executable(uwx uwx.cpp)
 target_link_libraries(uwx PRIVATE uwx_core uwx_decomp)
-install(TARGETS uwx RUNTIME DESTINATION bin)
+add_executable(uwx-rp uwx_rp.cpp)
+target_link_libraries(uwx-rp PRIVATE uwx_core)
+install(TARGETS uwx uwx-rp RUNTIME DESTINATION bin)

@@ -54,6 +54,7 @@ endforeach()
 # Command-line tests of the uwx executable (bad input, --check): tests/cli/*.cmake scripts.
 file(GLOB UWX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
 list(FILTER UWX_CLI_TESTS EXCLUDE REGEX "/bad_input\\.cmake$")  # one entry per case, below
+list(FILTER UWX_CLI_TESTS EXCLUDE REGEX "/uwx_rp_[^/]*\\.cmake$")  # uwx-rp's, below
 foreach(script ${UWX_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
@@ -72,6 +73,17 @@ foreach(case ${UWX_BAD_INPUT_CASES})
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input -DCASE=${case}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
   set_tests_properties(cli.bad_input.${case} PROPERTIES LABELS cli ENVIRONMENT "${UWX_MPI_ENV}")
+endforeach()
+
+# Command-line tests of uwx-rp: tests/cli/uwx_rp_*.cmake (uwx_rp_common.cmake holds helpers).
+file(GLOB UWX_RP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/uwx_rp_*.cmake)
+list(FILTER UWX_RP_CLI_TESTS EXCLUDE REGEX "/uwx_rp_common\\.cmake$")
+foreach(script ${UWX_RP_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DUWX_RP=$<TARGET_FILE:uwx-rp>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name} -P ${script})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
 
 if(UWX_BUILD_BENCH)

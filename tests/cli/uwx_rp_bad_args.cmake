@@ -1,0 +1,35 @@
+# uwx-rp with bad arguments: exit 2, and stderr names the option.
+#   cmake -DUWX_RP=path/to/uwx-rp -DWORK=scratch/dir -P uwx_rp_bad_args.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/uwx_rp_common.cmake)
+
+# uwx_rp_bad(label EXPECT text ARGS args...)
+function(uwx_rp_bad label)
+  cmake_parse_arguments(PARSE_ARGV 1 A "" "EXPECT" "ARGS")
+  uwx_rp_run(${A_ARGS})
+  string(FIND "${err}" "${A_EXPECT}" at)
+  if(NOT rc EQUAL 2 OR at EQUAL -1)
+    set(failures "${failures}\n  ${label}: exit ${rc} (expected 2), stderr: ${err}" PARENT_SCOPE)
+  else()
+    message("ok   ${label}: ${err}")
+  endif()
+endfunction()
+
+uwx_rp_bad(unknown_option EXPECT "unknown option --frobnicate" ARGS --frobnicate)
+uwx_rp_bad(not_a_number EXPECT "--P0: expected a number >= 0 in Pa, got \"abc\""
+           ARGS --P0 abc --R0 0.04 --depth 3.5)
+uwx_rp_bad(unit_suffix EXPECT "--depth: expected a number >= 0 in m, got \"3.5m\""
+           ARGS --P0 8e7 --R0 0.04 --depth 3.5m)
+uwx_rp_bad(negative_radius EXPECT "--R0: expected a positive number in m, got -0.04"
+           ARGS --P0 8e7 --R0 -0.04 --depth 3.5)
+uwx_rp_bad(missing_value EXPECT "--rho: needs a value" ARGS --P0 8e7 --R0 0.04 --depth 3.5 --rho)
+uwx_rp_bad(missing_depth EXPECT "--depth: required" ARGS --P0 8e7 --R0 0.04)
+uwx_rp_bad(no_state EXPECT "give --P0 and --R0" ARGS --P0 8e7 --depth 3.5)
+uwx_rp_bad(c_without_km EXPECT "--c: only with --keller-miksis"
+           ARGS --P0 8e7 --R0 0.04 --depth 3.5 --c 1500)
+uwx_rp_bad(equilibrium EXPECT "equilibrium" ARGS --P0 101325 --R0 0.04 --depth 0)
+
+uwx_rp_run(--help)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "usage: uwx-rp")
+  set(failures "${failures}\n  --help: exit ${rc}, stdout: ${out}")
+endif()
+uwx_rp_finish(uwx_rp_bad_args)
