@@ -4,10 +4,7 @@
 #   cmake -DUWX_RP=path/to/uwx-rp -DWORK=scratch/dir -P uwx_rp_case1.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/uwx_rp_common.cmake)
 
-uwx_rp_run(--P0 80.330e6 --R0 0.0446498 --depth 3.5)
-if(NOT rc EQUAL 0)
-  set(failures "${failures}\n  exit code ${rc}, expected 0")
-endif()
+uwx_rp_run_ok(case1 --P0 80.330e6 --R0 0.0446498 --depth 3.5)
 uwx_rp_value(rmax "${out}" "Rmax \\[m\\]" 0)
 uwx_rp_value(thalf "${out}" "t\\(Rmax\\) = T/2 \\[s\\]" 0)
 uwx_rp_value(pmax "${out}" "P at Rmax \\[Pa\\]" 0)
@@ -16,10 +13,7 @@ uwx_rp_expect_in("case1 t(Rmax) vs thesis 0.04565 s +-2%" "${thalf}" 0.044737 0.
 # P at Rmax = 80.330e6 (0.0446498/0.564057)^3.75 = 5946 Pa.
 uwx_rp_expect_in("case1 P at Rmax" "${pmax}" 5940 5952)
 
-uwx_rp_run(--P0 80.330e6 --R0 0.0446498 --depth 3.5 --keller-miksis --c 1500)
-if(NOT rc EQUAL 0)
-  set(failures "${failures}\n  --keller-miksis: exit code ${rc}, expected 0")
-endif()
+uwx_rp_run_ok(keller_miksis --P0 80.330e6 --R0 0.0446498 --depth 3.5 --keller-miksis --c 1500)
 uwx_rp_value(rp "${out}" "Rmax \\[m\\]" 0)
 uwx_rp_value(km "${out}" "Rmax \\[m\\]" 1)
 uwx_rp_expect_in("case1 Rmax (Rayleigh-Plesset column)" "${rp}" 0.561180 0.566820)

@@ -13,6 +13,14 @@ macro(uwx_rp_run)
                   OUTPUT_VARIABLE out ERROR_VARIABLE err)
 endmacro()
 
+# uwx_rp_run_ok(label ARGS...): uwx_rp_run, and a failure unless the exit code is 0.
+macro(uwx_rp_run_ok label)
+  uwx_rp_run(${ARGN})
+  if(NOT rc EQUAL 0)
+    set(failures "${failures}\n  ${label}: exit code ${rc}, expected 0")
+  endif()
+endmacro()
+
 # uwx_rp_value(var text row column): the column-th value (0-based) of the table row `row`.
 function(uwx_rp_value var text row column)
   # `row` is a regular expression; the columns after it are separated by spaces ("-": none).

@@ -3,10 +3,7 @@
 #   cmake -DUWX_RP=path/to/uwx-rp -DWORK=scratch/dir -P uwx_rp_csv.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/uwx_rp_common.cmake)
 
-uwx_rp_run(--P0 80.330e6 --R0 0.0446498 --depth 3.5 --csv history.csv)
-if(NOT rc EQUAL 0)
-  set(failures "${failures}\n  exit code ${rc}, expected 0")
-endif()
+uwx_rp_run_ok(csv --P0 80.330e6 --R0 0.0446498 --depth 3.5 --csv history.csv)
 if(NOT EXISTS "${WORK}/history.csv")
   set(failures "${failures}\n  history.csv not written")
 else()

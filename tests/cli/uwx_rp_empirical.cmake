@@ -3,10 +3,7 @@
 #   cmake -DUWX_RP=path/to/uwx-rp -DWORK=scratch/dir -P uwx_rp_empirical.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/uwx_rp_common.cmake)
 
-uwx_rp_run(--charge 0.0602 --depth 3.5)
-if(NOT rc EQUAL 0)
-  set(failures "${failures}\n  exit code ${rc}, expected 0")
-endif()
+uwx_rp_run_ok(charge --charge 0.0602 --depth 3.5)
 uwx_rp_value(rmax "${out}" "Rmax \\[m\\]" 0)
 uwx_rp_value(thalf "${out}" "t\\(Rmax\\) = T/2 \\[s\\]" 0)
 uwx_rp_value(period "${out}" "period T \\[s\\]" 0)
@@ -15,10 +12,7 @@ uwx_rp_expect_in("empirical T/2 vs thesis 0.0473 s +-0.5%" "${thalf}" 0.0470635 
 uwx_rp_expect_in("empirical T vs 2 x 0.0473 s +-0.5%" "${period}" 0.094127 0.095073)
 
 # With --R0 the missing P0 comes from the K1 law; the run then has two columns.
-uwx_rp_run(--charge 0.0602 --depth 3.5 --R0 0.0446498)
-if(NOT rc EQUAL 0)
-  set(failures "${failures}\n  --R0: exit code ${rc}, expected 0")
-endif()
+uwx_rp_run_ok(charge_and_R0 --charge 0.0602 --depth 3.5 --R0 0.0446498)
 uwx_rp_value(rp "${out}" "Rmax \\[m\\]" 0)
 uwx_rp_value(emp "${out}" "Rmax \\[m\\]" 1)
 # K1 = 1.396e5 gives P0 = 80.343 MPa (0.016 % above the thesis's), Rmax 0.5641 m.
