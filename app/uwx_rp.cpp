@@ -167,9 +167,9 @@ int run(const Args& a) {
               num(rp.depth).c_str(), num(rp.p_ref()).c_str(), num(rp.rho).c_str(),
               num(rp.gamma).c_str());
   if (have_state)
-    std::printf("  initial state: P0 = %s Pa, R0 = %s m%s%s\n", num(rp.p0).c_str(),
-                num(rp.r0).c_str(), a.p0 && a.r0 ? "" : " (the missing one from the K1 law, K1 = ",
-                a.p0 && a.r0 ? "" : (num(a.constants.k1) + ")").c_str());
+    std::printf("  initial state: P0 = %s Pa, R0 = %s m%s\n", num(rp.p0).c_str(),
+                num(rp.r0).c_str(),
+                a.p0 && a.r0 ? "" : (a.p0 ? " (R0 from the K1 law)" : " (P0 from the K1 law)"));
   if (a.charge) {
     std::printf("  charge %s kg TNT: K_R = %s, K_T = %s, K1 = %s\n", num(*a.charge).c_str(),
                 num(a.constants.k_r).c_str(), num(a.constants.k_t).c_str(),
