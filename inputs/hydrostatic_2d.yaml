@@ -22,3 +22,9 @@ time:
   end: 1.0
 output:
   interval: 0.25
+gauges:                   # p = rho g (H - y) = 9810 (1 - y) Pa
+  - {name: y025, x: [0.5, 0.25]}
+  - {name: y050, x: [0.5, 0.5]}
+  - {name: y075, x: [0.5, 0.75]}
+  - {name: wall_y050, x: [0.01, 0.5]}
+  - {name: floor, x: [0.5, 0.01]}

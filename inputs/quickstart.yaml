@@ -31,3 +31,6 @@ output:
   interval: 0.05          # s between field files
   diagnostics_interval: 0.005
   dam_front: true         # front.csv: t, front, height
+gauges:                   # gauges.csv: t and the pressure [Pa] at each point
+  - {name: column_base, x: [0.02, 0.02]}   # under the column: rho g 2a ~ 9.6 kPa at t = 0
+  - {name: far_wall, x: [2.48, 0.04]}      # where the surge hits the far wall (t ~ 0.5 s)

@@ -21,6 +21,12 @@ struct GaugePoint {
   std::array<double, 3> x{0, 0, 0};
 };
 
+/// What the gauges read, and the time of the state they read.
+struct GaugeReading {
+  double t = 0.0;
+  std::vector<double> values;
+};
+
 /// The Shepard-normalised interpolation of `field` at x; `w(j, r2)` is the kernel value of
 /// particle j at squared distance r2 (its own h for a variable smoothing length). Returns NaN
 /// where no particle is within `radius2` (a gauge in a void).

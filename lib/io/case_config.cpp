@@ -1,5 +1,6 @@
 #include "io/case_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -214,6 +215,40 @@ void read_checkpoint_every(YamlReader& r, YAML::Node& k, CaseConfig& c) {
   }
 }
 
+/// gauges: [{name, x}, ...] (optional): names usable as CSV columns and unique, points inside
+/// the domain.
+void read_gauges(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  if (!r.has(root, "gauges")) return;
+  YAML::Node list = r.get_sequence(root, "", "gauges");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string path = "gauges[" + std::to_string(k) + "]";
+    YAML::Node g = list[k];
+    if (!g.IsMap()) r.fail(g, path, "expected a map with name and x");
+    r.expect_map(g, path);
+    GaugeConfig gc;
+    gc.line = g.Mark().line + 1;
+    gc.name = r.get_string(g, path, "name");
+    const YAML::Node& cg = g;
+    for (const char ch : gc.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        r.fail(cg["name"], path + ".name",
+               "\"" + gc.name + "\" is not a column name (letters, digits, _ - . only)");
+    if (gc.name == "t") r.fail(cg["name"], path + ".name", "\"t\" is the time column");
+    for (const GaugeConfig& o : c.gauges)
+      if (o.name == gc.name)
+        r.fail(cg["name"], path + ".name",
+               "\"" + gc.name + "\" is already the name of the gauge on line " +
+                   std::to_string(o.line));
+    gc.x = r.get_vector(g, path, "x", c.dimension, any_number("m"));
+    for (int d = 0; d < c.dimension; ++d)
+      if (gc.x[d] < c.lo[d] || gc.x[d] > c.hi[d])
+        r.fail(cg["x"], path + ".x",
+               std::string("is outside the domain along ") + kAxes[d] + " (domain is [" +
+                   fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
+    c.gauges.push_back(gc);
+  }
+}
+
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node k = r.get_map(root, "", "checkpoint", true);
   read_checkpoint_every(r, k, c);
@@ -313,6 +348,7 @@ CaseConfig read_case(YamlReader& r) {
   read_time(r, root, c);
   read_decomposition(r, root, c);
   read_output(r, root, c);
+  read_gauges(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();
   c.resolved_yaml = YAML::Dump(r.root());

@@ -39,6 +39,13 @@ struct FillConfig {
   int line = 0;  ///< line in the case file, for messages
 };
 
+/// A pressure gauge (diag/gauges.hpp): a named fixed point, one column of gauges.csv.
+struct GaugeConfig {
+  std::string name;
+  std::array<double, 3> x{0, 0, 0};  ///< [m]
+  int line = 0;
+};
+
 struct CaseConfig {
   std::string source;  ///< case file path
   std::string name;
@@ -72,7 +79,8 @@ struct CaseConfig {
 
   double output_interval = 0.1;
   double diagnostics_interval = 0.01;
-  bool dam_front = false;  ///< write front.csv (dam-break surge front and column height)
+  bool dam_front = false;           ///< write front.csv (dam-break surge front and column height)
+  std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)

@@ -139,6 +139,7 @@ void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageStat
   MPI_Allreduce(&n_local, &n_all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
   n_global_ = n_all;
   t_ = state.t;
+  eval_t_ = state.t;
   step_ = state.step;
   first_dt_ = state.first_dt;
   // Totals on rank 0, so that the sums over the ranks in the summary stay right.
@@ -305,6 +306,14 @@ void BubbleStage<D, Kernel>::evaluate() {
 }
 
 template <int D, class Kernel>
+GaugeReading BubbleStage<D, Kernel>::read_pressure(const std::vector<GaugePoint>& gauges) const {
+  return {eval_t_, read_gauges<D>(
+                       gauges, cells_, kernel_.radius2, ps_.vol, ps_.p,
+                       [this](const Vec<D>& x) { return decomp_.owner(x); },
+                       [this](std::uint32_t, double r2) { return kernel_.w_r2(r2); }, comm_)};
+}
+
+template <int D, class Kernel>
 DtLimits BubbleStage<D, Kernel>::compute_dt() const {
   double local[3] = {0, 0, 0};  // c_max, |u|max, |a|max
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
@@ -396,6 +405,7 @@ double BubbleStage<D, Kernel>::step() {
   rebalance_if_needed();
   if (step_ % cfg_.reorder_every == 0) reorder();
   const bool cont = cfg_.density == DensityModel::continuity;
+  eval_t_ = t_;
   evaluate();  // density, pressure and a^n at x^n
   dt_limits_ = compute_dt();
   const double dt = dt_limits_.dt();
@@ -404,6 +414,7 @@ double BubbleStage<D, Kernel>::step() {
   start_.save(ps_);
   advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
   counters_.wall_putbacks += walls_.enforce(ps_);
+  eval_t_ = t_ + 0.5 * dt;
   evaluate();                                              // at x^{n+1/2}
   advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
   counters_.wall_putbacks += walls_.enforce(ps_);

@@ -11,6 +11,7 @@
 #include "bc/mirror_walls.hpp"
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
+#include "diag/gauges.hpp"
 #include "eos/tait.hpp"
 #include "io/case_config.hpp"
 #include "nbr/cell_list.hpp"
@@ -74,6 +75,10 @@ class BubbleStage {
   /// Evaluate density, pressure and accelerations at the current positions (public for tests).
   void evaluate();
 
+  /// Pressure at the gauges from the last evaluation (collective; the same on every rank), and
+  /// the time of that state: the corrector's evaluation at t - dt/2 after a step.
+  GaugeReading read_pressure(const std::vector<GaugePoint>& gauges) const;
+
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }
   const std::vector<Vec<D>>& acceleration() const { return acc_; }
@@ -119,6 +124,7 @@ class BubbleStage {
   StepStart<D> start_;
 
   double t_ = 0.0;
+  double eval_t_ = 0.0;  ///< time of the state of the last evaluation
   double first_dt_ = 0.0;
   long step_ = 0;
   DtLimits dt_limits_;

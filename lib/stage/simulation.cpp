@@ -79,7 +79,8 @@ StageState stage_state(const CheckpointMeta& m) {
 }
 
 CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const CaseConfig& cfg,
-                               const XdmfSeries& series, const CsvWriter* csv) {
+                               const XdmfSeries& series, const CsvWriter* csv,
+                               const CsvWriter* gauges_csv) {
   CheckpointMeta m;
   m.t = st.t;
   m.step = st.step;
@@ -96,6 +97,7 @@ CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const Ca
   m.last_out_t = s.last_out_t;
   m.out_index = s.out_index;
   m.csv_bytes = csv ? csv->bytes() : 0;  // rank 0's count is the one written
+  m.gauges_csv_bytes = gauges_csv ? gauges_csv->bytes() : 0;
   m.config_yaml = cfg.resolved_yaml;
   m.xdmf_series = encode_xdmf_steps(series.steps());
   return m;
@@ -132,6 +134,14 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   const std::string csv_path = (out / "front.csv").string();
   const std::vector<std::string> csv_columns{"t", "front", "height"};
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
+  std::unique_ptr<CsvWriter> gauges_csv;
+  const std::string gauges_path = (out / "gauges.csv").string();
+  std::vector<std::string> gauge_columns{"t"};
+  std::vector<GaugePoint> gauges;
+  for (const GaugeConfig& g : cfg.gauges) {
+    gauge_columns.push_back(g.name);
+    gauges.push_back({g.name, g.x});
+  }
   if (restart) {
     Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
     std::vector<XdmfStep> steps;
@@ -153,10 +163,14 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
     if (cfg.dam_front)
       front_csv = std::make_unique<CsvWriter>(
           CsvWriter::append(csv_path, csv_columns, comm, ck.meta.csv_bytes));
+    if (!gauges.empty())
+      gauges_csv = std::make_unique<CsvWriter>(
+          CsvWriter::append(gauges_path, gauge_columns, comm, ck.meta.gauges_csv_bytes));
   } else {
     stage.init_particles();
     stage.evaluate();  // pressure and density of the initial state, for the first output
     if (cfg.dam_front) front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
+    if (!gauges.empty()) gauges_csv = std::make_unique<CsvWriter>(gauges_path, gauge_columns, comm);
   }
   const std::uint64_t n = stage.global_count();
   const long first_step = stage.steps();
@@ -177,6 +191,11 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
     sched.last_out_t = stage.time();
   };
   auto write_diagnostics = [&]() {
+    if (gauges_csv) {
+      GaugeReading g = stage.read_pressure(gauges);  // collective
+      g.values.insert(g.values.begin(), g.t);
+      gauges_csv->row(g.values);
+    }
     if (!front_csv) return;
     const DamFront f =
         measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
@@ -188,9 +207,10 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   auto write_ckpt = [&]() {
     if (stage.steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
     checkpoint = checkpoint_path(out.string(), stage.steps());
-    write_checkpoint<D>(checkpoint, stage.particles(),
-                        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get()),
-                        comm);
+    write_checkpoint<D>(
+        checkpoint, stage.particles(),
+        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(), gauges_csv.get()),
+        comm);
     prune_checkpoints(out.string(), stage.steps(), cfg.checkpoint_keep, comm);
     ckpt_step = stage.steps();
     ckpt_out_index = sched.out_index;

@@ -291,6 +291,14 @@ uwx_bad_input(checkpoint_every_unknown_unit ARGS --set "checkpoint.every=10 minu
   EXPECT "--set checkpoint.every: unknown unit \"minutes\"")
 uwx_bad_input(checkpoint_every_fractional_steps ARGS --set "checkpoint.every=2.5 steps"
   EXPECT "checkpoint.every: the step count must be a whole number")
+uwx_bad_input(gauge_outside_domain EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: g1, x: [0.5, 1.5]}"
+  EXPECT "case.yaml:23: gauges[0].x: is outside the domain along y")
+uwx_bad_input(gauge_duplicate_name EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: g1, x: [0.5, 0.5]}\n  - {name: g1, x: [0.2, 0.2]}"
+  EXPECT "case.yaml:24: gauges[1].name: \"g1\" is already the name of the gauge on line 23")
+uwx_bad_input(gauge_bad_name EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: \"a,b\", x: [0.5, 0.5]}"
+  EXPECT "gauges[0].name: \"a,b\" is not a column name")
+uwx_bad_input(gauge_unknown_key EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: g, x: [0.5, 0.5], field: pressure}"
+  EXPECT "gauges[0].field")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 

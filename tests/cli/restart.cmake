@@ -130,7 +130,7 @@ uwx("${case}" --set time.end=0.1 --quiet -o "${WORK}/straight")
 if(NOT rc EQUAL 0)
   fail("the uninterrupted run exited ${rc}\nstdout: ${out}\nstderr: ${err}")
 endif()
-foreach(f front.csv quickstart.xmf)
+foreach(f front.csv gauges.csv quickstart.xmf)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${run}/${f}" "${WORK}/straight/${f}"
                   RESULT_VARIABLE same)
   if(NOT same EQUAL 0)

@@ -14,7 +14,7 @@ namespace uwx {
 namespace {
 
 struct HydroResult {
-  double v_max = 0, p_err_rms = 0, p_err_max_interior = 0;
+  double v_max = 0, p_err_rms = 0, p_err_max_interior = 0, gauge_err_max = 0;
   long steps = 0;
 };
 
@@ -41,6 +41,17 @@ HydroResult run_tank(const std::string& density_model, long steps) {
       out.p_err_max_interior = std::max(out.p_err_max_interior, std::abs(err));
   }
   out.p_err_rms = std::sqrt(sum2 / ps.n_owned);
+  // The gauges of the case file (in the middle, by a side wall, by the floor) against
+  // rho0 g (H - y), in units of rho0 g H.
+  std::vector<GaugePoint> points;
+  for (const GaugeConfig& gc : cfg.gauges) points.push_back({gc.name, gc.x});
+  const GaugeReading gr = stage.read_pressure(points);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double err = (gr.values[k] - rho0 * g * (H - points[k].x[1])) / (rho0 * g * H);
+    out.gauge_err_max = std::max(out.gauge_err_max, std::abs(err));
+    std::printf("  gauge %s at y = %.2f m: %.1f Pa (error %.2g of rho g H)\n",
+                points[k].name.c_str(), points[k].x[1], gr.values[k], err);
+  }
   std::printf(
       "hydrostatic (%s): %ld steps, t = %.3f s, |v|max = %.4g m/s (%.3g sqrt(gH)), "
       "pressure error rms %.3g, interior max %.3g (of rho g H)\n",
@@ -57,6 +68,7 @@ TEST(Hydrostatic, ContinuityTankStaysAtRest) {
   EXPECT_LT(r.v_max / std::sqrt(9.81 * 1.0), 2e-3);  // < 0.2% of the gravity-wave speed
   EXPECT_LT(r.p_err_rms, 0.015);                     // < 1.5% of rho g H
   EXPECT_LT(r.p_err_max_interior, 0.05);
+  EXPECT_LT(r.gauge_err_max, 0.02);  // the gauges: kernel-interpolated, Shepard-normalised
 }
 
 }  // namespace uwx
