@@ -1,7 +1,9 @@
 #include "io/case_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "io/yaml_reader.hpp"
 
@@ -236,6 +238,10 @@ void read_decomposition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.get_number(m, "decomposition", "rebalance_threshold",
                    {1.0, 1e300, true, false, "a number greater than 1", ""}, 1.1);
   c.rebalance_every = r.get_integer(m, "decomposition", "rebalance_every", 1, 1000000, 20);
+  c.orb_weights = r.get_choice(m, "decomposition", "weights", {"neighbours", "uniform"},
+                               "neighbours") == "neighbours"
+                      ? OrbWeights::neighbours
+                      : OrbWeights::uniform;
 }
 
 void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -248,10 +254,70 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (c.stage == StageKind::shock) c.energy_csv = r.get_bool(o, "output", "energy", true);
 }
 
+/// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
+void read_checkpoint_every(YamlReader& r, YAML::Node& k, CaseConfig& c) {
+  if (!r.has(k, "every")) k["every"] = "off";
+  const std::string text = r.get_string(k, "checkpoint", "every");
+  const auto bad = [&](const std::string& why) {
+    r.fail(k["every"], "checkpoint.every",
+           why + " (expected \"<n> steps\", \"<t> s\" of simulated time, or \"off\"; got \"" +
+               text + "\")");
+  };
+  if (text == "off") return;
+  std::istringstream in(text);
+  double value = 0;
+  std::string unit, rest;
+  if (!(in >> value)) bad("not a number with a unit");
+  if (!(in >> unit)) bad("the unit is missing");
+  if (in >> rest) bad("unexpected text after the unit");
+  if (!(std::isfinite(value) && value > 0)) bad("must be positive");
+  if (unit == "steps" || unit == "step") {
+    if (value != std::floor(value) || value > 1e12) bad("the step count must be a whole number");
+    c.checkpoint_every_steps = static_cast<long>(value);
+  } else if (unit == "s") {
+    c.checkpoint_every_time = value;
+  } else {
+    bad("unknown unit \"" + unit + "\"");
+  }
+}
+
+/// gauges: [{name, x}, ...] (optional): names usable as CSV columns and unique, points inside
+/// the domain.
+void read_gauges(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  if (!r.has(root, "gauges")) return;
+  YAML::Node list = r.get_sequence(root, "", "gauges");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string path = "gauges[" + std::to_string(k) + "]";
+    YAML::Node g = list[k];
+    if (!g.IsMap()) r.fail(g, path, "expected a map with name and x");
+    r.expect_map(g, path);
+    GaugeConfig gc;
+    gc.line = g.Mark().line + 1;
+    gc.name = r.get_string(g, path, "name");
+    const YAML::Node& cg = g;
+    for (const char ch : gc.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        r.fail(cg["name"], path + ".name",
+               "\"" + gc.name + "\" is not a column name (letters, digits, _ - . only)");
+    if (gc.name == "t") r.fail(cg["name"], path + ".name", "\"t\" is the time column");
+    for (const GaugeConfig& o : c.gauges)
+      if (o.name == gc.name)
+        r.fail(cg["name"], path + ".name",
+               "\"" + gc.name + "\" is already the name of the gauge on line " +
+                   std::to_string(o.line));
+    gc.x = r.get_vector(g, path, "x", c.dimension, any_number("m"));
+    for (int d = 0; d < c.dimension; ++d)
+      if (gc.x[d] < c.lo[d] || gc.x[d] > c.hi[d])
+        r.fail(cg["x"], path + ".x",
+               std::string("is outside the domain along ") + kAxes[d] + " (domain is [" +
+                   fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
+    c.gauges.push_back(gc);
+  }
+}
+
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node k = r.get_map(root, "", "checkpoint", true);
-  c.checkpoint_interval_steps =
-      r.get_integer(k, "checkpoint", "interval_steps", 0, 1000000000000L, 0);
+  read_checkpoint_every(r, k, c);
   c.checkpoint_wall_seconds = r.get_number(k, "checkpoint", "wall_seconds", non_negative("s"), 0);
   c.checkpoint_keep = r.get_integer(k, "checkpoint", "keep", 1, 1000000, 2);
 }
@@ -353,6 +419,7 @@ CaseConfig read_case(YamlReader& r) {
   read_time(r, root, c);
   read_decomposition(r, root, c);
   read_output(r, root, c);
+  read_gauges(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();
   c.resolved_yaml = YAML::Dump(r.root());

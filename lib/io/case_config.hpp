@@ -25,6 +25,7 @@ enum class InitialPressure { zero, hydrostatic };
 enum class StageKind { bubble, shock };
 enum class EosType { tait, jwl, mie_gruneisen, polynomial };
 enum class DetonationMode { programmed, instantaneous };
+enum class OrbWeights { neighbours, uniform };
 
 struct MaterialConfig {
   std::string name;
@@ -45,6 +46,13 @@ struct FillConfig {
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};  ///< the block filled on the lattice [m]
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
   int line = 0;  ///< line in the case file, for messages
+};
+
+/// A pressure gauge (diag/gauges.hpp): a named fixed point, one column of gauges.csv.
+struct GaugeConfig {
+  std::string name;
+  std::array<double, 3> x{0, 0, 0};  ///< [m]
+  int line = 0;
 };
 
 struct CaseConfig {
@@ -81,16 +89,19 @@ struct CaseConfig {
   long max_steps = 0;             ///< 0: unlimited
   long reorder_every = 20;        ///< steps between cache reorderings of the particles
 
+  OrbWeights orb_weights = OrbWeights::neighbours;  ///< what a particle weighs in the ORB cut
   double rebalance_threshold = 1.1;  ///< re-cut the ORB boxes when max/mean load exceeds it
   long rebalance_every = 20;         ///< steps between load checks
 
   double output_interval = 0.1;
   double diagnostics_interval = 0.01;
-  bool dam_front = false;   ///< write front.csv (dam-break surge front and column height)
-  bool energy_csv = false;  ///< write energy.csv (shock stage; on by default there)
+  bool dam_front = false;           ///< write front.csv (dam-break surge front and column height)
+  bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
+  std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   double progress_seconds = 3.0;
 
-  long checkpoint_interval_steps = 0;  ///< write a checkpoint every this many steps (0: off)
+  long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)
+  double checkpoint_every_time = 0;    ///< ... or every this much simulated time [s] (0: off)
   double checkpoint_wall_seconds = 0;  ///< ... or this long after the last one (0: off)
   long checkpoint_keep = 2;            ///< newest checkpoints kept in the output folder
 

@@ -82,11 +82,15 @@ template <int D, class Kernel>
 void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
   restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
                 comm_);
+  eval_t_ = t_;
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::rebalance_if_needed() {
-  migrate_and_rebalance(decomp_, ps_, step_, cfg_.rebalance_every, counters_, timers_, comm_);
+  balance_.every = cfg_.rebalance_every;
+  balance_.weights = cfg_.orb_weights;
+  balance_.n_global = n_global_;
+  migrate_and_rebalance(decomp_, ps_, step_, balance_, counters_, timers_, comm_);
 }
 
 template <int D, class Kernel>
@@ -132,6 +136,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
     Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
     Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
     double div = 0.0;
+    const std::uint64_t visits_before = visits;
     cells_.for_each_neighbour(x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       const double fac = kernel_.fac_r2(r2);
@@ -148,6 +153,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
       }
       if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
     });
+    ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before);
     acc_[i] = force / ps_.m[i] + av + gravity_;
     drho_[i] = Continuity ? rho_i * div : 0.0;
   }
@@ -196,6 +202,14 @@ void BubbleStage<D, Kernel>::evaluate() {
   ++counters_.evaluations;
   timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
   timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
+}
+
+template <int D, class Kernel>
+GaugeReading BubbleStage<D, Kernel>::read_pressure(const std::vector<GaugePoint>& gauges) const {
+  return {eval_t_, read_gauges<D>(
+                       gauges, cells_, kernel_.radius2, ps_.vol, ps_.p,
+                       [this](const Vec<D>& x) { return decomp_.owner(x); },
+                       [this](std::uint32_t, double r2) { return kernel_.w_r2(r2); }, comm_)};
 }
 
 template <int D, class Kernel>
@@ -251,6 +265,7 @@ double BubbleStage<D, Kernel>::step() {
   rebalance_if_needed();
   if (step_ % cfg_.reorder_every == 0) reorder();
   const bool cont = cfg_.density == DensityModel::continuity;
+  eval_t_ = t_;
   evaluate();  // density, pressure and a^n at x^n
   dt_limits_ = compute_dt();
   const double dt = dt_limits_.dt();
@@ -259,6 +274,7 @@ double BubbleStage<D, Kernel>::step() {
   start_.save(ps_);
   advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
   counters_.wall_putbacks += walls_.enforce(ps_);
+  eval_t_ = t_ + 0.5 * dt;
   evaluate();                                              // at x^{n+1/2}
   advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
   counters_.wall_putbacks += walls_.enforce(ps_);

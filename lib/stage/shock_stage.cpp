@@ -99,6 +99,7 @@ template <int D, class Kernel>
 void ShockStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
   restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
                 comm_);
+  eval_t_ = t_;
 }
 
 template <int D, class Kernel>
@@ -225,6 +226,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
     double work = 0.0;              // m_i de_i/dt from pressure (2.25)
     double heat = 0.0;              // de_i/dt from the viscosity
     double div = 0.0, phi_max = 0.0;
+    const std::uint64_t visits_before = visits;
     cells_.for_each_neighbour(x[i], rq * rq, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       const double hij = 0.5 * (hi + ps_.h[j]);
       const double fac = kernel_.fac(r2, hij);
@@ -251,6 +253,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
     de_[i] = work / ps_.m[i] + heat;
     drho_[i] = Continuity ? rho_i * div : 0.0;
     phi_max_[i] = phi_max;
+    ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before) + 1;  // + 1: itself
   }
   counters_.neighbour_visits += visits;
 }
@@ -332,11 +335,15 @@ void ShockStage<D, Kernel>::reorder() {
 
 template <int D, class Kernel>
 double ShockStage<D, Kernel>::step() {
-  migrate_and_rebalance(decomp_, ps_, step_, cfg_.rebalance_every, counters_, timers_, comm_);
+  balance_.every = cfg_.rebalance_every;
+  balance_.weights = cfg_.orb_weights;
+  balance_.n_global = n_global_;
+  migrate_and_rebalance(decomp_, ps_, step_, balance_, counters_, timers_, comm_);
   if (step_ % cfg_.reorder_every == 0) reorder();
   burn();
   const bool cont = cfg_.density == DensityModel::continuity;
   const std::size_t n = ps_.n_owned;
+  eval_t_ = t_;
   evaluate();
   dt_limits_ = compute_dt();
   const double dt = dt_limits_.dt();
@@ -348,6 +355,7 @@ double ShockStage<D, Kernel>::step() {
   advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
   for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + 0.5 * dt * de_[i];
   counters_.wall_putbacks += walls_.enforce(ps_);
+  eval_t_ = t_ + 0.5 * dt;
   evaluate();
   advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
   for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + dt * de_[i];
@@ -356,6 +364,16 @@ double ShockStage<D, Kernel>::step() {
   ++step_;
   check_particles(ps_, start_.x, domain_, walls_, step_, t_);
   return dt;
+}
+
+template <int D, class Kernel>
+GaugeReading ShockStage<D, Kernel>::read_pressure(const std::vector<GaugePoint>& gauges) const {
+  // Each particle's own h (the gauge point has none): W(x - x_j, h_j).
+  return {eval_t_,
+          read_gauges<D>(
+              gauges, cells_, support_ * support_, ps_.vol, ps_.p,
+              [this](const Vec<D>& x) { return decomp_.owner(x); },
+              [this](std::uint32_t j, double r2) { return kernel_.w(r2, ps_.h[j]); }, comm_)};
 }
 
 template <int D, class Kernel>

@@ -18,6 +18,7 @@
 #include "bc/mirror_walls.hpp"
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
+#include "diag/gauges.hpp"
 #include "eos/eos_table.hpp"
 #include "io/case_config.hpp"
 #include "io/hdf5_writer.hpp"
@@ -60,6 +61,8 @@ class ShockStage {
 
   /// Collective.
   EnergyBudget energy() const;
+  /// Pressure at the gauges from the last evaluation, and the time of that state (collective).
+  GaugeReading read_pressure(const std::vector<GaugePoint>& gauges) const;
   /// Output fields besides those every stage writes: internal energy, smoothing length,
   /// sound speed, material index.
   ExtraFields output_fields() const;
@@ -115,12 +118,14 @@ class ShockStage {
   std::vector<double> e_start_;
 
   double t_ = 0.0;
+  double eval_t_ = 0.0;  ///< time of the state of the last evaluation
   double first_dt_ = 0.0;
   long step_ = 0;
   DtLimits dt_limits_;
   StageCounters counters_;
   StageTimers timers_;
   std::uint64_t n_global_ = 0;
+  Balancing balance_;
 };
 
 }  // namespace uwx

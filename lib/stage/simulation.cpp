@@ -9,6 +9,7 @@
 #include <system_error>
 #include <utility>
 
+#include "decomp/particle_pack.hpp"
 #include "diag/dam_front.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
@@ -26,6 +27,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+/// Whether (t0, t1] holds a whole multiple of `every` (a function of the times alone, so a
+/// restarted run writes its checkpoints at the same steps as the uninterrupted one).
+bool crossed_multiple(double t0, double t1, double every) {
+  return std::floor(t1 / every * (1 + 1e-12)) > std::floor(t0 / every * (1 + 1e-12));
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -73,7 +80,8 @@ StageState stage_state(const CheckpointMeta& m) {
 }
 
 CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const CaseConfig& cfg,
-                               const XdmfSeries& series, const CsvWriter* csv) {
+                               const XdmfSeries& series, const CsvWriter* csv,
+                               const CsvWriter* gauges_csv) {
   CheckpointMeta m;
   m.t = st.t;
   m.step = st.step;
@@ -90,6 +98,7 @@ CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const Ca
   m.last_out_t = s.last_out_t;
   m.out_index = s.out_index;
   m.csv_bytes = csv ? csv->bytes() : 0;  // rank 0's count is the one written
+  m.gauges_csv_bytes = gauges_csv ? gauges_csv->bytes() : 0;
   m.config_yaml = cfg.resolved_yaml;
   m.xdmf_series = encode_xdmf_steps(series.steps());
   return m;
@@ -110,6 +119,10 @@ void write_text_file(const fs::path& path, const std::string& text, MPI_Comm com
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
   if (!ok) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
+
+/// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
+template <int D>
+constexpr double kHaloBytesPerGhost = sizeof(PackedParticle<D>) + sizeof(PackedRefresh);
 
 /// The stage's diagnostics CSV: front.csv (bubble stage, output.dam_front) or energy.csv (shock
 /// stage, output.energy).
@@ -141,6 +154,14 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
                                                "total", "drift"}
                     : std::vector<std::string>{"t", "front", "height"};
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
+  std::unique_ptr<CsvWriter> gauges_csv;
+  const std::string gauges_path = (out / "gauges.csv").string();
+  std::vector<std::string> gauge_columns{"t"};
+  std::vector<GaugePoint> gauges;
+  for (const GaugeConfig& g : cfg.gauges) {
+    gauge_columns.push_back(g.name);
+    gauges.push_back({g.name, g.x});
+  }
   if (restart) {
     Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
     std::vector<XdmfStep> steps;
@@ -162,11 +183,15 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (diagnostics_on<Stage>(cfg))
       front_csv = std::make_unique<CsvWriter>(
           CsvWriter::append(csv_path, csv_columns, comm, ck.meta.csv_bytes));
+    if (!gauges.empty())
+      gauges_csv = std::make_unique<CsvWriter>(
+          CsvWriter::append(gauges_path, gauge_columns, comm, ck.meta.gauges_csv_bytes));
   } else {
     stage.init_particles();
     stage.evaluate();  // pressure and density of the initial state, for the first output
     if (diagnostics_on<Stage>(cfg))
       front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
+    if (!gauges.empty()) gauges_csv = std::make_unique<CsvWriter>(gauges_path, gauge_columns, comm);
   }
   const std::uint64_t n = stage.global_count();
   const long first_step = stage.steps();
@@ -188,6 +213,11 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     sched.last_out_t = stage.time();
   };
   auto write_diagnostics = [&]() {
+    if (gauges_csv) {
+      GaugeReading g = stage.read_pressure(gauges);  // collective
+      g.values.insert(g.values.begin(), g.t);
+      gauges_csv->row(g.values);
+    }
     if constexpr (kShock<Stage>) {
       const EnergyBudget e = stage.energy();  // collective
       if (!front_csv) return;
@@ -209,9 +239,10 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   auto write_ckpt = [&]() {
     if (stage.steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
     checkpoint = checkpoint_path(out.string(), stage.steps());
-    write_checkpoint<D>(checkpoint, stage.particles(),
-                        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get()),
-                        comm);
+    write_checkpoint<D>(
+        checkpoint, stage.particles(),
+        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(), gauges_csv.get()),
+        comm);
     prune_checkpoints(out.string(), stage.steps(), cfg.checkpoint_keep, comm);
     ckpt_step = stage.steps();
     ckpt_out_index = sched.out_index;
@@ -232,6 +263,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   bool stopped = false;
   while (stage.time() < cfg.t_end * (1 - 1e-12) &&
          (cfg.max_steps == 0 || stage.steps() < cfg.max_steps)) {
+    const double t_before = stage.time();
     const double dt = stage.step();
     if (stage.time() >= sched.next_diag * (1 - 1e-9)) {
       write_diagnostics();
@@ -248,7 +280,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
                         seconds_since(last_ckpt_wall) >= cfg.checkpoint_wall_seconds};
     MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
     const bool every =
-        cfg.checkpoint_interval_steps > 0 && stage.steps() % cfg.checkpoint_interval_steps == 0;
+        (cfg.checkpoint_every_steps > 0 && stage.steps() % cfg.checkpoint_every_steps == 0) ||
+        (cfg.checkpoint_every_time > 0 &&
+         crossed_multiple(t_before, stage.time(), cfg.checkpoint_every_time));
     if (flags[0] || flags[1] || every) write_ckpt();
     if (flags[0]) {
       stopped = true;
@@ -310,9 +344,10 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     log_line(comm,
              strfmt("uwx: %d ranks: %llu particle migrations, %llu rebalances; per rank: "
                     "exchange %.2f s (max %.2f), compute %.2f s (max %.2f), "
-                    "%.0f halo ghosts per evaluation (max %.0f)",
+                    "%.0f halo ghosts per evaluation (max %.0f, %.2f MB received)",
                     P, totals[1], static_cast<unsigned long long>(stage.counters().rebalances),
-                    sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2]));
+                    sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2],
+                    sum[2] / P * kHaloBytesPerGhost<D> * 1e-6));
   }
   return s;
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -152,10 +153,35 @@ void keep_own_sites(Decomposition<D>& decomp, ParticleSet<D>& ps) {
   }
 }
 
-/// Migrate particles that left their box and, every `every` steps when the load is uneven,
-/// re-cut the boxes (collective).
+/// The ORB weights of the owned particles: the neighbour count of the last force pass
+/// (`ParticleSet::cost`, issue 3 item 1), or 1 each with OrbWeights::uniform and before the
+/// first pass (at the start, after a restart). Collective.
 template <int D>
-void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long step, long every,
+std::vector<double> load_weights(const ParticleSet<D>& ps, OrbWeights mode, std::uint64_t n_global,
+                                 MPI_Comm comm) {
+  std::vector<double> w(ps.n_owned, 1.0);
+  if (mode == OrbWeights::uniform) return w;
+  unsigned long long counted = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) counted += ps.cost[i] > 0;
+  MPI_Allreduce(MPI_IN_PLACE, &counted, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  if (counted < n_global) return w;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) w[i] = double(ps.cost[i]);
+  return w;
+}
+
+/// Where and how a stage balances its load.
+struct Balancing {
+  long every = 20;  ///< steps between load checks
+  OrbWeights weights = OrbWeights::neighbours;
+  std::uint64_t n_global = 0;       ///< particles over all ranks
+  double last_cut_imbalance = 0.0;  ///< max/mean load right after the last re-cut
+};
+
+/// Migrate particles that left their box and, every `b.every` steps when the load is uneven,
+/// re-cut the boxes (collective). A re-cut that could not get below the threshold (the cuts lie
+/// between distinct coordinates) is not repeated until the load has drifted 1 % further.
+template <int D>
+void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long step, Balancing& b,
                            StageCounters& counters, StageTimers& timers, MPI_Comm comm) {
   if (decomp.size() == 1) return;
   struct Timer {  // adds the time spent here to the exchange share
@@ -164,13 +190,20 @@ void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long st
     ~Timer() { total += MPI_Wtime() - t0; }
   } timer{timers.exchange_seconds};
   counters.migrated += decomp.migrate(ps);
-  if (step % every != 0 || !decomp.needs_rebalance(double(ps.n_owned))) return;
-  const double before = decomp.imbalance(double(ps.n_owned));
-  partition_owned(decomp, ps);
+  if (step % b.every != 0) return;
+  const std::vector<double> w = load_weights(ps, b.weights, b.n_global, comm);
+  const double load = std::accumulate(w.begin(), w.end(), 0.0);
+  if (!decomp.needs_rebalance(load)) return;
+  const double before = decomp.imbalance(load);
+  if (before <= 1.01 * b.last_cut_imbalance) return;
+  decomp.partition(std::vector<Vec<D>>(ps.x.begin(), ps.x.begin() + ps.n_owned), w,
+                   std::vector<std::uint64_t>(ps.id.begin(), ps.id.begin() + ps.n_owned));
   counters.migrated += decomp.migrate(ps);
   ++counters.rebalances;
+  const std::vector<double> w_after = load_weights(ps, b.weights, b.n_global, comm);
+  b.last_cut_imbalance = decomp.imbalance(std::accumulate(w_after.begin(), w_after.end(), 0.0));
   log_line(comm, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)", step,
-                        decomp.size(), before, decomp.imbalance(double(ps.n_owned))));
+                        decomp.size(), before, b.last_cut_imbalance));
 }
 
 /// Throw StateError for the first owned particle with a non-finite state or outside the domain.
