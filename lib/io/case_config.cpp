@@ -254,6 +254,33 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (c.stage == StageKind::shock) c.energy_csv = r.get_bool(o, "output", "energy", true);
 }
 
+/// transition: {depth, tolerance, k1, symmetry, rmax, water_density, atmospheric_pressure,
+/// gravity} (optional; the shock stage in 3D only).
+void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  if (!r.has(root, "transition")) return;
+  const YAML::Node& croot = root;
+  if (c.stage != StageKind::shock || c.dimension != 3)
+    r.fail(croot["transition"], "transition",
+           "the transition criterion needs stage: shock and dimension: 3 (the K1 law is for a "
+           "spherical bubble)");
+  YAML::Node t = r.get_map(root, "", "transition", true);
+  TransitionConfig& tc = c.transition;
+  tc.enabled = true;
+  tc.depth = r.get_number(t, "transition", "depth", non_negative("m"));
+  tc.tolerance = r.get_number(t, "transition", "tolerance",
+                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
+  tc.k1 = r.get_number(t, "transition", "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
+  const std::string sym = r.get_choice(t, "transition", "symmetry", {"1", "2", "4", "8"}, "1");
+  tc.symmetry = std::stod(sym);
+  const std::string rm =
+      r.get_choice(t, "transition", "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
+  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
+  tc.water_density = r.get_number(t, "transition", "water_density", positive("kg/m^3"), 1000.0);
+  tc.atmospheric_pressure =
+      r.get_number(t, "transition", "atmospheric_pressure", non_negative("Pa"), 101325.0);
+  tc.gravity = r.get_number(t, "transition", "gravity", non_negative("m/s^2"), 9.81);
+}
+
 /// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
 void read_checkpoint_every(YamlReader& r, YAML::Node& k, CaseConfig& c) {
   if (!r.has(k, "every")) k["every"] = "off";
@@ -420,6 +447,7 @@ CaseConfig read_case(YamlReader& r) {
   read_decomposition(r, root, c);
   read_output(r, root, c);
   read_gauges(r, root, c);
+  read_transition(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();
   c.resolved_yaml = YAML::Dump(r.root());

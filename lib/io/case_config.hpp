@@ -55,6 +55,19 @@ struct GaugeConfig {
   int line = 0;
 };
 
+/// The shock-to-bubble transition (thesis §2.6; lib/bubble/transition.hpp): shock stage, 3D.
+struct TransitionConfig {
+  bool enabled = false;      ///< a `transition:` section is present
+  double depth = 0.0;        ///< charge depth below the free surface [m]
+  double tolerance = 0.005;  ///< relative distance to the K1 law that ends the stage
+  double k1 = 1.396e5;       ///< K1 [Pa (kg/m^3)^-1.25]
+  double symmetry = 1.0;     ///< the domain is 1/symmetry of the charge's surroundings (1, 2, 4, 8)
+  int rmax = 0;              ///< 0 mean, 1 rayleigh_plesset, 2 empirical (bubble::RmaxChoice)
+  double water_density = 1000.0;           ///< [kg/m^3] for Rayleigh-Plesset and P_ref
+  double atmospheric_pressure = 101325.0;  ///< [Pa]
+  double gravity = 9.81;                   ///< [m/s^2] for P_ref = P_atm + rho g D
+};
+
 struct CaseConfig {
   std::string source;  ///< case file path
   std::string name;
@@ -98,6 +111,7 @@ struct CaseConfig {
   bool dam_front = false;           ///< write front.csv (dam-break surge front and column height)
   bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
   std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
+  TransitionConfig transition;
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)

@@ -50,7 +50,8 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"last_out_t", f, &m.last_out_t},
           {"out_index", i, &m.out_index},
           {"csv_bytes", u, &m.csv_bytes},
-          {"gauges_csv_bytes", u, &m.gauges_csv_bytes}};
+          {"gauges_csv_bytes", u, &m.gauges_csv_bytes},
+          {"transition_csv_bytes", u, &m.transition_csv_bytes}};
 }
 
 /// One per-particle dataset with one value per particle; P is void* or const void*.

@@ -49,6 +49,7 @@ struct CheckpointMeta {
   std::int64_t out_index = 0;                                ///< number of the next field file
   std::uint64_t csv_bytes = 0;                               ///< length of front.csv (0: none)
   std::uint64_t gauges_csv_bytes = 0;                        ///< length of gauges.csv (0: none)
+  std::uint64_t transition_csv_bytes = 0;                    ///< length of transition.csv (0: none)
 
   std::string config_yaml;  ///< the resolved case (CaseConfig::resolved_yaml)
   std::string xdmf_series;  ///< encode_xdmf_steps() of the field outputs so far

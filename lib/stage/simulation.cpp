@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -20,6 +21,7 @@
 #include "stage/bubble_stage.hpp"
 #include "stage/shock_stage.hpp"
 #include "stage/stop_signal.hpp"
+#include "stage/transition_watch.hpp"
 
 namespace uwx {
 
@@ -81,7 +83,7 @@ StageState stage_state(const CheckpointMeta& m) {
 
 CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const CaseConfig& cfg,
                                const XdmfSeries& series, const CsvWriter* csv,
-                               const CsvWriter* gauges_csv) {
+                               const CsvWriter* gauges_csv, const CsvWriter* transition_csv) {
   CheckpointMeta m;
   m.t = st.t;
   m.step = st.step;
@@ -99,6 +101,7 @@ CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const Ca
   m.out_index = s.out_index;
   m.csv_bytes = csv ? csv->bytes() : 0;  // rank 0's count is the one written
   m.gauges_csv_bytes = gauges_csv ? gauges_csv->bytes() : 0;
+  m.transition_csv_bytes = transition_csv ? transition_csv->bytes() : 0;
   m.config_yaml = cfg.resolved_yaml;
   m.xdmf_series = encode_xdmf_steps(series.steps());
   return m;
@@ -162,8 +165,13 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     gauge_columns.push_back(g.name);
     gauges.push_back({g.name, g.x});
   }
+  std::optional<TransitionWatch<D>> watch;  // shock stage with a transition: section
+  std::unique_ptr<CsvWriter> transition_csv;
+  const std::string transition_path = (out / "transition.csv").string();
+  std::uint64_t transition_csv_bytes = 0;
   if (restart) {
     Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
+    transition_csv_bytes = ck.meta.transition_csv_bytes;
     std::vector<XdmfStep> steps;
     try {
       steps = decode_xdmf_steps(ck.meta.xdmf_series);
@@ -193,6 +201,20 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
     if (!gauges.empty()) gauges_csv = std::make_unique<CsvWriter>(gauges_path, gauge_columns, comm);
   }
+  if constexpr (kShock<Stage>) {
+    if (cfg.transition.enabled) {
+      watch.emplace(cfg, stage.particles(), comm);
+      watch->check(stage.time(), stage.particles());
+      const auto cols = TransitionWatch<D>::columns();
+      transition_csv = std::make_unique<CsvWriter>(
+          restart ? CsvWriter::append(transition_path, cols, comm, transition_csv_bytes)
+                  : CsvWriter(transition_path, cols, comm));
+      log_line(comm, strfmt("uwx: transition watch: charge %.6g kg (symmetry %g) at depth %g m, "
+                            "K1 = %.6g, tolerance %g",
+                            watch->charge_mass(), cfg.transition.symmetry, cfg.transition.depth,
+                            cfg.transition.k1, cfg.transition.tolerance));
+    }
+  }
   const std::uint64_t n = stage.global_count();
   const long first_step = stage.steps();
   log_line(comm, strfmt("uwx: %s: %llu particles, %dD, kernel %s, h = %.4g m, %s, %d rank(s)",
@@ -213,6 +235,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     sched.last_out_t = stage.time();
   };
   auto write_diagnostics = [&]() {
+    if (transition_csv) transition_csv->row(watch->row());
     if (gauges_csv) {
       GaugeReading g = stage.read_pressure(gauges);  // collective
       g.values.insert(g.values.begin(), g.t);
@@ -239,10 +262,10 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   auto write_ckpt = [&]() {
     if (stage.steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
     checkpoint = checkpoint_path(out.string(), stage.steps());
-    write_checkpoint<D>(
-        checkpoint, stage.particles(),
-        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(), gauges_csv.get()),
-        comm);
+    write_checkpoint<D>(checkpoint, stage.particles(),
+                        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(),
+                                        gauges_csv.get(), transition_csv.get()),
+                        comm);
     prune_checkpoints(out.string(), stage.steps(), cfg.checkpoint_keep, comm);
     ckpt_step = stage.steps();
     ckpt_out_index = sched.out_index;
@@ -265,7 +288,8 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
          (cfg.max_steps == 0 || stage.steps() < cfg.max_steps)) {
     const double t_before = stage.time();
     const double dt = stage.step();
-    if (stage.time() >= sched.next_diag * (1 - 1e-9)) {
+    const bool transition = watch && watch->check(stage.time(), stage.particles());
+    if (transition || stage.time() >= sched.next_diag * (1 - 1e-9)) {
       write_diagnostics();
       while (sched.next_diag <= stage.time() * (1 + 1e-9))
         sched.next_diag += cfg.diagnostics_interval;
@@ -286,6 +310,14 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (flags[0] || flags[1] || every) write_ckpt();
     if (flags[0]) {
       stopped = true;
+      break;
+    }
+    if (transition) {
+      const bubble::BubbleSizing& b = *watch->sizing();
+      write_text_file(out / "transition.json", bubble::transition_json(b), comm);
+      log_line(comm, "uwx: step " + std::to_string(stage.steps()) + ": " +
+                         bubble::transition_summary(b) + "; the shock stage ends (" +
+                         (out / "transition.json").string() + ")");
       break;
     }
     if (opt.progress && seconds_since(last_progress) >= cfg.progress_seconds) {

@@ -309,6 +309,8 @@ uwx_bad_input(gauge_bad_name EDIT "  interval: 0.005" "  interval: 0.005\ngauges
   EXPECT "gauges[0].name: \"a,b\" is not a column name")
 uwx_bad_input(gauge_unknown_key EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: g, x: [0.5, 0.5], field: pressure}"
   EXPECT "gauges[0].field")
+uwx_bad_input(transition_in_the_bubble_stage EDIT "  interval: 0.005" "  interval: 0.005\ntransition:\n  depth: 3.5"
+  EXPECT "case.yaml:23: transition: the transition criterion needs stage: shock and dimension: 3")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 
