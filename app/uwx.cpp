@@ -99,7 +99,13 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
   for (const auto& f : c.fill) {
     const std::size_t n = count_fill_particles(c, f);
     total += n;
-    log_line(comm, strfmt("  fill (line %d): %s, %zu particles", f.line, f.material.c_str(), n));
+    if (f.shape != FillShape::block)
+      log_line(comm, strfmt("  fill (line %d): %s, %s of radius %g m: re-assigns the particles "
+                            "inside it",
+                            f.line, f.material.c_str(),
+                            f.shape == FillShape::circle ? "circle" : "sphere", f.radius));
+    else
+      log_line(comm, strfmt("  fill (line %d): %s, %zu particles", f.line, f.material.c_str(), n));
   }
   log_line(
       comm,

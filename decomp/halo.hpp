@@ -90,6 +90,19 @@ class Halo {
       }
   }
 
+  /// Re-send one per-particle field (an array over ps, e.g. interface normals) of the particles
+  /// sent by exchange(); `f` must cover the halo ghosts.
+  template <class T>
+  void refresh_field(std::vector<T>& f, MPI_Comm comm) const {
+    std::vector<std::vector<T>> out(peers_.size());
+    for (std::size_t k = 0; k < peers_.size(); ++k)
+      for (const std::uint32_t i : send_[k]) out[k].push_back(f[i]);
+    const auto in = uwx::exchange(peers_, out, comm, 300);
+    std::size_t g = first_ghost_;
+    for (const auto& v : in)
+      for (const auto& q : v) f[g++] = q;
+  }
+
   std::size_t ghost_count() const { return ghost_count_; }
 
  private:

@@ -25,7 +25,9 @@ class MirrorWalls {
   /// Append the images of the owned and halo particles; src records each image's source.
   /// Two passes: count the images, grow every array once, then fill them in (the same images in
   /// the same order as appending them one at a time).
-  void make_ghosts(ParticleSet<D>& ps, std::vector<std::uint32_t>& src) const {
+  /// `axes`, if given, records for each image the axes it was reflected across (bit d).
+  void make_ghosts(ParticleSet<D>& ps, std::vector<std::uint32_t>& src,
+                   std::vector<std::uint8_t>* axes = nullptr) const {
     const std::size_t n = ps.size();  // owned and halo particles
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -33,6 +35,7 @@ class MirrorWalls {
       if (near) count += (std::size_t{1} << __builtin_popcount(near)) - 1;
     }
     src.resize(count);
+    if (axes) axes->resize(count);
     ps.resize(n + count);
     std::size_t k = n;
     for (std::size_t i = 0; i < n; ++i) {
@@ -59,6 +62,7 @@ class MirrorWalls {
         }
         ps.key[k] = ps.id[i] * 32 + static_cast<std::uint64_t>(code);
         src[k - n] = static_cast<std::uint32_t>(i);
+        if (axes) (*axes)[k - n] = static_cast<std::uint8_t>(mask);
         ++k;
       }
     }
@@ -74,6 +78,19 @@ class MirrorWalls {
       ps.vol[k] = ps.vol[i];
       ps.p[k] = ps.p[i];
       ps.c[k] = ps.c[i];
+    }
+  }
+
+  /// Copy a vector field (e.g. interface normals) from each source onto its images, mirrored:
+  /// the components along the axes an image was reflected across change sign.
+  void refresh_vectors(std::vector<Vec<D>>& f, const std::vector<std::uint32_t>& src,
+                       const std::vector<std::uint8_t>& axes) const {
+    const std::size_t first = f.size() - src.size();
+    for (std::size_t g = 0; g < src.size(); ++g) {
+      Vec<D> a = f[src[g]];
+      for (int d = 0; d < D; ++d)
+        if (axes[g] & (1u << d)) a[d] = -a[d];
+      f[first + g] = a;
     }
   }
 

@@ -70,16 +70,63 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     YAML::Node m = r.get_map(mats, "materials", name);
     MaterialConfig mc;
     mc.name = name;
+    mc.phase = r.get_choice(m, path, "phase", {"liquid", "gas"}, "liquid") == "gas"
+                   ? MaterialPhase::gas
+                   : MaterialPhase::liquid;
+    const bool gas = mc.phase == MaterialPhase::gas;
     mc.density = r.get_number(m, path, "density", positive("kg/m^3"));
     r.get_choice(m, path, "eos", {"tait"}, "tait");
-    mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
-    mc.gamma =
-        r.get_number(m, path, "gamma", {1.0, 20.0, false, false, "a number in range", ""}, 7.0);
+    mc.gamma = r.get_number(m, path, "gamma", {1.0, 20.0, false, false, "a number in range", ""},
+                            gas ? 1.4 : 7.0);
+    // The Tait stiffness: sound_speed c0, or reference_pressure P0 = c0^2 rho0/gamma (2.41) --
+    // a gas given the liquid's P0 has the liquid's pressure scale.
+    const bool has_c = r.has(m, "sound_speed"), has_p0 = r.has(m, "reference_pressure");
+    if (has_c && has_p0)
+      r.fail(static_cast<const YAML::Node&>(m)["reference_pressure"], path + ".reference_pressure",
+             "give sound_speed or reference_pressure, not both");
+    if (has_p0) {
+      const double p0 = r.get_number(m, path, "reference_pressure", positive("Pa"));
+      mc.sound_speed = std::sqrt(mc.gamma * p0 / mc.density);
+    } else {
+      mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
+    }
     mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
     mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
     c.materials.push_back(mc);
   }
   if (c.materials.size() > 250) r.fail(mats, "materials", "at most 250 materials");
+}
+
+/// fill[k] with shape circle (2D) or sphere (3D): centre, radius; it re-assigns the particles of
+/// the earlier entries that lie inside it (a bubble cut out of a block).
+void read_round_fill(YamlReader& r, YAML::Node& f, const std::string& path,
+                     const std::string& shape, CaseConfig& c, FillConfig& fc) {
+  const int D = c.dimension;
+  if ((shape == "circle" && D != 2) || (shape == "sphere" && D != 3))
+    r.fail(static_cast<const YAML::Node&>(f)["shape"], path + ".shape",
+           shape + " needs dimension " + (shape == "circle" ? "2" : "3") + " (use " +
+               (D == 3   ? "sphere"
+                : D == 2 ? "circle"
+                         : "block") +
+               ")");
+  fc.shape = shape == "circle" ? FillShape::circle : FillShape::sphere;
+  fc.centre = r.get_vector(f, path, "centre", D, any_number("m"));
+  fc.radius = r.get_number(f, path, "radius", positive("m"));
+  bool inside_block = false;
+  for (const FillConfig& b : c.fill) {
+    if (b.shape != FillShape::block) continue;
+    bool in = true;
+    for (int d = 0; d < D; ++d) in = in && fc.centre[d] >= b.lo[d] && fc.centre[d] <= b.hi[d];
+    inside_block = inside_block || in;
+  }
+  if (!inside_block)
+    r.fail(static_cast<const YAML::Node&>(f)["centre"], path + ".centre",
+           "must lie in a block of an earlier fill entry (a " + shape +
+               " re-assigns the particles of earlier blocks)");
+  if (r.has(f, "initial_pressure"))
+    r.fail(static_cast<const YAML::Node&>(f)["initial_pressure"], path + ".initial_pressure",
+           "not for a " + shape + ": it takes the pressure of the block around its centre");
+  c.fill.push_back(fc);
 }
 
 void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -88,7 +135,7 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   for (std::size_t k = 0; k < fill.size(); ++k) {
     const std::string path = "fill[" + std::to_string(k) + "]";
     YAML::Node f = fill[k];
-    if (!f.IsMap()) r.fail(f, path, "expected a map with material, lo, hi");
+    if (!f.IsMap()) r.fail(f, path, "expected a map with material and lo, hi (or centre, radius)");
     r.expect_map(f, path);
     FillConfig fc;
     fc.line = f.Mark().line + 1;
@@ -102,6 +149,12 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     if (!found)
       r.fail(static_cast<const YAML::Node&>(f)["material"], path + ".material",
              "no material named \"" + fc.material + "\" under materials");
+    const std::string shape =
+        r.get_choice(f, path, "shape", {"block", "circle", "sphere"}, "block");
+    if (shape != "block") {
+      read_round_fill(r, f, path, shape, c, fc);
+      continue;
+    }
     fc.lo = r.get_vector(f, path, "lo", D, any_number("m"));
     fc.hi = r.get_vector(f, path, "hi", D, any_number("m"));
     for (int d = 0; d < D; ++d) {
@@ -119,6 +172,7 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                    " m) along " + kAxes[d]);
     }
     for (std::size_t k = 0; k < c.fill.size(); ++k) {
+      if (c.fill[k].shape != FillShape::block) continue;
       bool overlap = true;
       for (int d = 0; d < D; ++d)
         overlap = overlap && fc.lo[d] < c.fill[k].hi[d] && c.fill[k].lo[d] < fc.hi[d];
@@ -151,6 +205,16 @@ void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.av_alpha = r.get_number(v, "physics.viscosity", "alpha", non_negative(""), 0.05);
   c.av_beta = r.get_number(v, "physics.viscosity", "beta", non_negative(""), 0.0);
   c.av_epsilon = r.get_number(v, "physics.viscosity", "epsilon", between(1e-6, 1.0, ""), 0.01);
+  c.interface_sharpness =
+      r.get_number(ph, "physics", "interface_sharpness", between(0, 1, ""), 0.08);
+  c.surface_tension = r.get_number(ph, "physics", "surface_tension", non_negative("N/m"), 0.0);
+  if (c.multiphase() && c.density != DensityModel::summation)
+    r.fail(static_cast<const YAML::Node&>(ph)["density"], "physics.density",
+           "a case with a liquid and a gas needs the summation density (Hu & Adams 2006, thesis "
+           "eqs. 2.22-2.24): set physics.density: summation");
+  if (c.surface_tension > 0 && !c.multiphase())
+    r.fail(static_cast<const YAML::Node&>(ph)["surface_tension"], "physics.surface_tension",
+           "needs a liquid and a gas material (materials.<name>.phase)");
 }
 
 void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -185,6 +249,7 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.get_number(o, "output", "diagnostics_interval", positive("s"), c.output_interval / 10);
   c.progress_seconds = r.get_number(o, "output", "progress_seconds", positive("s"), 3.0);
   c.dam_front = r.get_bool(o, "output", "dam_front", false);
+  c.bubble = r.get_bool(o, "output", "bubble", c.has_gas());
 }
 
 /// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
@@ -295,6 +360,19 @@ std::string restart_difference(const std::string& then, const YAML::Node& now) {
   return first_difference(old, now, "");
 }
 
+bool CaseConfig::has_gas() const {
+  for (const FillConfig& f : fill)
+    if (materials[f.material_index].phase == MaterialPhase::gas) return true;
+  return false;
+}
+
+bool CaseConfig::multiphase() const {
+  bool liquid = false;
+  for (const FillConfig& f : fill)
+    liquid = liquid || materials[f.material_index].phase == MaterialPhase::liquid;
+  return liquid && has_gas();
+}
+
 std::string to_string(WallType w) {
   return w == WallType::none ? "none" : w == WallType::no_slip ? "no_slip" : "free_slip";
 }
@@ -320,6 +398,7 @@ CaseConfig read_case(YamlReader& r) {
 }
 
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f) {
+  if (f.shape != FillShape::block) return 0;  // re-assigns particles of the blocks
   std::size_t n = 1;
   for (int d = 0; d < cfg.dimension; ++d)
     n *= static_cast<std::size_t>(std::llround((f.hi[d] - f.lo[d]) / cfg.spacing));

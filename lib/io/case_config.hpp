@@ -21,12 +21,15 @@ enum class DensityModel { summation, continuity };
 enum class ViscosityModel { none, hu_adams, monaghan };
 enum class InitialPressure { zero, hydrostatic };
 enum class OrbWeights { neighbours, uniform };
+enum class MaterialPhase { liquid, gas };
+enum class FillShape { block, circle, sphere };
 
 struct MaterialConfig {
   std::string name;
+  MaterialPhase phase = MaterialPhase::liquid;
   double density = 1000.0;           ///< reference density rho0 [kg/m^3]
   double sound_speed = 0.0;          ///< artificial sound speed c0 of the Tait EOS [m/s]
-  double gamma = 7.0;                ///< Tait exponent
+  double gamma = 7.0;                ///< Tait exponent (gas default 1.4)
   double background_pressure = 0.0;  ///< constant added to the Tait pressure [Pa]
   double dynamic_viscosity = 0.0;    ///< eta [Pa s]
 };
@@ -34,7 +37,11 @@ struct MaterialConfig {
 struct FillConfig {
   std::string material;
   int material_index = 0;
+  FillShape shape = FillShape::block;
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};  ///< the block filled on the lattice [m]
+  /// circle/sphere: the particles of the earlier entries inside it change to this material
+  std::array<double, 3> centre{0, 0, 0};
+  double radius = 0.0;
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
   int line = 0;  ///< line in the case file, for messages
 };
@@ -58,6 +65,8 @@ struct CaseConfig {
   ViscosityModel viscosity = ViscosityModel::monaghan;
   double av_alpha = 0.05, av_beta = 0.0;  ///< Monaghan (2.26-2.28)
   double av_epsilon = 0.01;               ///< eps in the r^2 + (eps h)^2 denominators (2.28, 2.29)
+  double interface_sharpness = 0.08;      ///< coefficient of the interface force (2.33)
+  double surface_tension = 0.0;           ///< sigma [N/m] (Adami et al. 2010); 0: off
 
   double t_end = 1.0;
   double cfl = 0.25;              ///< acoustic: C h/(c+|u|max)
@@ -73,6 +82,7 @@ struct CaseConfig {
   double output_interval = 0.1;
   double diagnostics_interval = 0.01;
   bool dam_front = false;  ///< write front.csv (dam-break surge front and column height)
+  bool bubble = false;     ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)
@@ -85,6 +95,9 @@ struct CaseConfig {
   std::string resolved_yaml;
 
   double h() const { return h_over_spacing * spacing; }
+  /// More than one phase (a liquid and a gas): the interface terms are on.
+  bool multiphase() const;
+  bool has_gas() const;
   double support_radius() const { return kernel_support(kernel) * h(); }
 };
 

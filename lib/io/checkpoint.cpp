@@ -49,7 +49,8 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"diagnostics_interval", f, &m.diagnostics_interval},
           {"last_out_t", f, &m.last_out_t},
           {"out_index", i, &m.out_index},
-          {"csv_bytes", u, &m.csv_bytes}};
+          {"csv_bytes", u, &m.csv_bytes},
+          {"bubble_csv_bytes", u, &m.bubble_csv_bytes}};
 }
 
 /// One per-particle dataset with one value per particle; P is void* or const void*.

@@ -48,6 +48,7 @@ struct CheckpointMeta {
   double last_out_t = -1.0;                                  ///< time of the last field output [s]
   std::int64_t out_index = 0;                                ///< number of the next field file
   std::uint64_t csv_bytes = 0;                               ///< length of front.csv (0: none)
+  std::uint64_t bubble_csv_bytes = 0;                        ///< length of bubble.csv (0: none)
 
   std::string config_yaml;  ///< the resolved case (CaseConfig::resolved_yaml)
   std::string xdmf_series;  ///< encode_xdmf_steps() of the field outputs so far

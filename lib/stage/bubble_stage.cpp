@@ -9,7 +9,9 @@
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
 #include "phys/continuity.hpp"
+#include "phys/interface.hpp"
 #include "phys/momentum.hpp"
+#include "phys/surface_tension.hpp"
 #include "phys/viscosity.hpp"
 
 namespace uwx {
@@ -50,7 +52,9 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
       // Halo range: the support plus the farthest a particle moves between migrations (one
       // step: dt |u| <= cfl h).
       decomp_(domain_, support_ + cfg.cfl * cfg.h(), cfg.rebalance_threshold, comm),
-      gravity_(make_vec<D>(cfg.gravity)) {
+      gravity_(make_vec<D>(cfg.gravity)),
+      multiphase_(cfg.multiphase()),
+      sigma_(cfg.surface_tension) {
   for (const auto& m : cfg.materials) {
     eos_.push_back(TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure});
     eta_.push_back(m.dynamic_viscosity);
@@ -63,34 +67,63 @@ void BubbleStage<D, Kernel>::init_particles() {
   double cell_volume = 1.0;
   for (int d = 0; d < D; ++d) cell_volume *= dx;
   std::uint64_t next_id = 0;
-  for (const auto& f : cfg_.fill) {
-    const TaitEos& eos = eos_[f.material_index];
+  // Per particle: the fill block it was made by, and the block's highest corner against gravity.
+  std::vector<std::size_t> block;
+  std::vector<Vec<D>> tops(cfg_.fill.size(), Vec<D>::Zero());
+  const auto set_state = [&](std::size_t i, int mat, double p_h) {
+    const TaitEos& eos = eos_[mat];
+    ps_.rho[i] = eos.density(p_h + eos.pb);
+    ps_.m[i] = ps_.rho[i] * cell_volume;
+    ps_.p[i] = p_h + eos.pb;
+    ps_.c[i] = eos.sound_speed(ps_.rho[i]);
+    ps_.phase[i] = static_cast<std::uint8_t>(
+        cfg_.materials[mat].phase == MaterialPhase::gas ? Phase::gas : Phase::water);
+    ps_.mat[i] = static_cast<std::uint8_t>(mat);
+  };
+  for (std::size_t b = 0; b < cfg_.fill.size(); ++b) {
+    const FillConfig& f = cfg_.fill[b];
+    if (f.shape != FillShape::block) {
+      // A circle/sphere re-assigns the particles of the earlier blocks inside it. Its pressure:
+      // the block's hydrostatic pressure at the centre, the own-density gradient about it, and
+      // the Laplace jump (D-1) sigma/R where the phase changes.
+      const Vec<D> centre = make_vec<D>(f.centre);
+      const MaterialConfig& mat = cfg_.materials[f.material_index];
+      for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if ((ps_.x[i] - centre).squaredNorm() >= f.radius * f.radius) continue;
+        const FillConfig& fb = cfg_.fill[block[i]];
+        const MaterialConfig& around = cfg_.materials[fb.material_index];
+        double p_h = 0.0;
+        if (fb.initial_pressure == InitialPressure::hydrostatic)
+          p_h = around.density * gravity_.dot(centre - tops[block[i]]) +
+                mat.density * gravity_.dot(ps_.x[i] - centre);
+        if (mat.phase != around.phase) p_h += (D - 1) * cfg_.surface_tension / f.radius;
+        set_state(i, f.material_index, p_h);
+      }
+      continue;
+    }
     std::array<long, 3> n{1, 1, 1};
     for (int d = 0; d < D; ++d) n[d] = std::lround((f.hi[d] - f.lo[d]) / dx);  // >= 1 (config)
     // Hydrostatic start: p = rho0 g.(x - x_top), x_top the block corner highest against gravity.
     Vec<D> top = make_vec<D>(f.lo);
     for (int d = 0; d < D; ++d)
       if (gravity_[d] < 0) top[d] = f.hi[d];
+    tops[b] = top;
+    const double rho0 = eos_[f.material_index].rho0;
     const std::size_t count = static_cast<std::size_t>(n[0] * n[1] * n[2]);
     for (std::size_t k = 0; k < count; ++k, ++next_id) {
       std::array<long, 3> ijk{static_cast<long>(k % n[0]), static_cast<long>((k / n[0]) % n[1]),
                               static_cast<long>(k / (n[0] * n[1]))};
       Vec<D> x;
       for (int d = 0; d < D; ++d) x[d] = f.lo[d] + (ijk[d] + 0.5) * dx;
-      const double p_h = f.initial_pressure == InitialPressure::hydrostatic
-                             ? eos.rho0 * gravity_.dot(x - top)
-                             : 0.0;
+      const double p_h =
+          f.initial_pressure == InitialPressure::hydrostatic ? rho0 * gravity_.dot(x - top) : 0.0;
       const std::size_t i = ps_.size();
       ps_.resize(i + 1);
+      block.push_back(b);
       ps_.x[i] = x;
-      ps_.rho[i] = eos.density(p_h + eos.pb);
-      ps_.m[i] = ps_.rho[i] * cell_volume;
+      set_state(i, f.material_index, p_h);
       ps_.vol[i] = cell_volume;
-      ps_.p[i] = p_h + eos.pb;
       ps_.h[i] = h_;
-      ps_.c[i] = eos.sound_speed(ps_.rho[i]);
-      ps_.phase[i] = static_cast<std::uint8_t>(Phase::water);
-      ps_.mat[i] = static_cast<std::uint8_t>(f.material_index);
       ps_.id[i] = next_id;
       ps_.key[i] = next_id * 32;
     }
@@ -217,11 +250,39 @@ void BubbleStage<D, Kernel>::density_pass() {
 }
 
 template <int D, class Kernel>
-template <ViscosityModel VM, bool Continuity>
+void BubbleStage<D, Kernel>::colour_gradient_pass() {
+  // Adami et al. 2010 eqs. 9 and 13 (phys/surface_tension.hpp); C = 1 in the gas.
+  const std::size_t n = ps_.n_owned;
+  const double r2max = kernel_.radius2, threshold = 0.01 / h_;
+  std::uint64_t visits = 0;
+  grad_c_.assign(n, Vec<D>::Zero());
+  normal_.assign(ps_.size(), Vec<D>::Zero());
+  for (const std::uint32_t i : cells_.sorted()) {
+    if (i >= n) continue;
+    const std::uint8_t ph_i = ps_.phase[i];
+    const double ci = ph_i == static_cast<std::uint8_t>(Phase::gas) ? 1.0 : 0.0;
+    const double vol_i2 = ps_.vol[i] * ps_.vol[i], rho_i = ps_.rho[i];
+    Vec<D> g = Vec<D>::Zero();
+    cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+      ++visits;
+      if (ps_.phase[j] == ph_i) return;  // Ctilde_ij - C_i = 0
+      g += colour_gradient_term<D>(ci, 1.0 - ci, rho_i, ps_.rho[j],
+                                   vol_i2 + ps_.vol[j] * ps_.vol[j], kernel_.fac_r2(r2), xij);
+    });
+    grad_c_[i] = g / ps_.vol[i];
+    const double norm = grad_c_[i].norm();
+    if (norm > threshold) normal_[i] = grad_c_[i] / norm;
+  }
+  counters_.neighbour_visits += visits;
+}
+
+template <int D, class Kernel>
+template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
 void BubbleStage<D, Kernel>::force_pass_impl() {
   const std::size_t n = ps_.n_owned;
   const double r2max = kernel_.radius2, h = h_, eps2h2 = eps2h2_;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
+  const double isf = cfg_.interface_sharpness, sigma = sigma_;
   std::uint64_t visits = 0;
   acc_.resize(n);
   drho_.resize(n);
@@ -236,6 +297,10 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
     Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
     Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
     double div = 0.0;
+    [[maybe_unused]] const std::uint8_t ph_i = ps_.phase[i];
+    [[maybe_unused]] const double abs_pv_i = std::abs(ps_.p[i]) * vol_i2;
+    [[maybe_unused]] double kappa_num = 0.0, kappa_den = 0.0;
+    [[maybe_unused]] const bool has_normal = SurfaceTension && normal_[i].squaredNorm() > 0;
     const std::uint64_t visits_before = visits;
     cells_.for_each_neighbour(x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
@@ -252,7 +317,20 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
         av -= (ps_.m[j] * pi * fac) * xij;
       }
       if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
+      if constexpr (Interface)
+        if (ps_.phase[j] != ph_i)
+          force +=
+              interface_sharpness_force<D>(isf, abs_pv_i, std::abs(ps_.p[j]) * vol_j2, fac, xij);
+      if constexpr (SurfaceTension)
+        if (has_normal && normal_[j].squaredNorm() > 0)
+          curvature_terms<D>(normal_[i], normal_[j], ps_.vol[j], fac, r2, xij, kappa_num,
+                             kappa_den);
     });
+    if constexpr (SurfaceTension)
+      if (kappa_den > 0) {
+        const double kappa = D * kappa_num / kappa_den;      // Adami et al. 2010 eq. 14
+        force += (ps_.vol[i] * sigma * kappa) * grad_c_[i];  // Adami et al. 2010 eq. 16
+      }
     ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before);
     acc_[i] = force / ps_.m[i] + av + gravity_;
     drho_[i] = Continuity ? rho_i * div : 0.0;
@@ -263,18 +341,24 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::force_pass() {
   const bool cont = cfg_.density == DensityModel::continuity;
+  // One phase: <VM, continuity?, false, false>; a liquid and a gas (summation density, see the
+  // config): <VM, false, true, surface tension?>.
+  const auto run = [&]<ViscosityModel VM>() {
+    if (!multiphase_)
+      cont ? force_pass_impl<VM, true, false, false>() : force_pass_impl<VM, false, false, false>();
+    else
+      sigma_ > 0 ? force_pass_impl<VM, false, true, true>()
+                 : force_pass_impl<VM, false, true, false>();
+  };
   switch (cfg_.viscosity) {
     case ViscosityModel::hu_adams:
-      cont ? force_pass_impl<ViscosityModel::hu_adams, true>()
-           : force_pass_impl<ViscosityModel::hu_adams, false>();
+      run.template operator()<ViscosityModel::hu_adams>();
       break;
     case ViscosityModel::monaghan:
-      cont ? force_pass_impl<ViscosityModel::monaghan, true>()
-           : force_pass_impl<ViscosityModel::monaghan, false>();
+      run.template operator()<ViscosityModel::monaghan>();
       break;
     case ViscosityModel::none:
-      cont ? force_pass_impl<ViscosityModel::none, true>()
-           : force_pass_impl<ViscosityModel::none, false>();
+      run.template operator()<ViscosityModel::none>();
       break;
   }
 }
@@ -286,7 +370,7 @@ void BubbleStage<D, Kernel>::evaluate() {
   decomp_.halo().exchange(ps_, comm_);  // foreign particles near this rank's box
   timers_.halo_ghosts += decomp_.halo().ghost_count();
   const double t1 = MPI_Wtime();
-  walls_.make_ghosts(ps_, ghost_src_);  // images of owned and halo particles near walls
+  walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
   cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
   density_pass();
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
@@ -298,6 +382,11 @@ void BubbleStage<D, Kernel>::evaluate() {
   decomp_.halo().refresh(ps_, comm_);
   const double t3 = MPI_Wtime();
   walls_.refresh(ps_, ghost_src_);
+  if (sigma_ > 0) {
+    colour_gradient_pass();
+    decomp_.halo().refresh_field(normal_, comm_);
+    walls_.refresh_vectors(normal_, ghost_src_, ghost_axes_);
+  }
   force_pass();
   ++counters_.evaluations;
   timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
@@ -317,8 +406,14 @@ DtLimits BubbleStage<D, Kernel>::compute_dt() const {
   double nu_max = 0;
   for (std::size_t m = 0; m < eos_.size(); ++m) nu_max = std::max(nu_max, eta_[m] / eos_[m].rho0);
   if (cfg_.viscosity != ViscosityModel::hu_adams) nu_max = 0;
-  return stable_dt(h_, global[0], global[1], global[2], nu_max,
-                   DtFactors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor});
+  DtLimits l = stable_dt(h_, global[0], global[1], global[2], nu_max,
+                         DtFactors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor});
+  if (sigma_ > 0) {
+    double rho_min = eos_[0].rho0;
+    for (const TaitEos& e : eos_) rho_min = std::min(rho_min, e.rho0);
+    l.capillary = capillary_dt(h_, rho_min, sigma_);
+  }
+  return l;
 }
 
 template <int D, class Kernel>
@@ -329,10 +424,13 @@ DtLimits BubbleStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
     nu_max = std::max(nu_max, m.dynamic_viscosity / m.density);
   }
   if (cfg.viscosity != ViscosityModel::hu_adams) nu_max = 0;
-  double g = 0;
+  double g = 0, rho_min = cfg.materials[0].density;
   for (int d = 0; d < D; ++d) g += cfg.gravity[d] * cfg.gravity[d];
-  return stable_dt(cfg.h(), c_max, 0.0, std::sqrt(g), nu_max,
-                   DtFactors{cfg.viscous_factor, cfg.cfl, cfg.force_factor});
+  for (const auto& m : cfg.materials) rho_min = std::min(rho_min, m.density);
+  DtLimits l = stable_dt(cfg.h(), c_max, 0.0, std::sqrt(g), nu_max,
+                         DtFactors{cfg.viscous_factor, cfg.cfl, cfg.force_factor});
+  l.capillary = capillary_dt(cfg.h(), rho_min, cfg.surface_tension);
+  return l;
 }
 
 template <int D, class Kernel>

@@ -77,6 +77,8 @@ class BubbleStage {
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }
   const std::vector<Vec<D>>& acceleration() const { return acc_; }
+  /// Colour gradient grad C of the owned particles (surface tension on; C = 1 in the gas).
+  const std::vector<Vec<D>>& colour_gradient() const { return grad_c_; }
   double time() const { return t_; }
   long steps() const { return step_; }
   const DtLimits& last_dt_limits() const { return dt_limits_; }
@@ -91,8 +93,9 @@ class BubbleStage {
  private:
   void density_pass();
   void force_pass();
-  template <ViscosityModel VM, bool Continuity>
+  template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
   void force_pass_impl();
+  void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
   DtLimits compute_dt() const;
   void reorder();
   void rebalance_if_needed();
@@ -110,10 +113,15 @@ class BubbleStage {
   std::vector<TaitEos> eos_;
   std::vector<double> eta_;
   Vec<D> gravity_;
+  bool multiphase_;  ///< a liquid and a gas: interface sharpness force (2.33)
+  double sigma_;     ///< surface tension coefficient (0: off)
 
   ParticleSet<D> ps_;
   CellList<D> cells_;
   std::vector<std::uint32_t> ghost_src_;
+  std::vector<std::uint8_t> ghost_axes_;  ///< axes each mirror image was reflected across
+  std::vector<Vec<D>> grad_c_;            ///< colour gradient of the owned particles
+  std::vector<Vec<D>> normal_;            ///< unit interface normal (zero: none), owned + ghosts
   std::vector<Vec<D>> acc_;
   std::vector<double> drho_;
   StepStart<D> start_;

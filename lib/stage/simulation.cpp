@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "decomp/particle_pack.hpp"
+#include "diag/bubble.hpp"
 #include "diag/dam_front.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
@@ -39,7 +40,10 @@ double seconds_since(Clock::time_point t0) {
 
 const char* limiting(const DtLimits& l) {
   const double dt = l.dt();
-  return dt == l.acoustic ? "acoustic" : dt == l.force ? "force" : "viscous";
+  return dt == l.acoustic    ? "acoustic"
+         : dt == l.force     ? "force"
+         : dt == l.capillary ? "capillary"
+                             : "viscous";
 }
 
 /// When the run loop writes the next field file and diagnostics row (saved in checkpoints).
@@ -79,7 +83,8 @@ StageState stage_state(const CheckpointMeta& m) {
 }
 
 CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const CaseConfig& cfg,
-                               const XdmfSeries& series, const CsvWriter* csv) {
+                               const XdmfSeries& series, const CsvWriter* csv,
+                               const CsvWriter* bubble_csv) {
   CheckpointMeta m;
   m.t = st.t;
   m.step = st.step;
@@ -96,6 +101,7 @@ CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const Ca
   m.last_out_t = s.last_out_t;
   m.out_index = s.out_index;
   m.csv_bytes = csv ? csv->bytes() : 0;  // rank 0's count is the one written
+  m.bubble_csv_bytes = bubble_csv ? bubble_csv->bytes() : 0;
   m.config_yaml = cfg.resolved_yaml;
   m.xdmf_series = encode_xdmf_steps(series.steps());
   return m;
@@ -131,6 +137,12 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   std::unique_ptr<CsvWriter> front_csv;
   const std::string csv_path = (out / "front.csv").string();
   const std::vector<std::string> csv_columns{"t", "front", "height"};
+  std::unique_ptr<CsvWriter> bubble_csv;
+  const std::string bubble_path = (out / "bubble.csv").string();
+  std::vector<std::string> bubble_columns{"t", "volume", "radius_equiv", "x_c"};
+  if (D > 1) bubble_columns.push_back("y_c");
+  if (D > 2) bubble_columns.push_back("z_c");
+  for (const char* c : {"v_c", "circularity", "top", "bottom"}) bubble_columns.push_back(c);
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
   if (restart) {
     Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
@@ -153,10 +165,14 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
     if (cfg.dam_front)
       front_csv = std::make_unique<CsvWriter>(
           CsvWriter::append(csv_path, csv_columns, comm, ck.meta.csv_bytes));
+    if (cfg.bubble)
+      bubble_csv = std::make_unique<CsvWriter>(
+          CsvWriter::append(bubble_path, bubble_columns, comm, ck.meta.bubble_csv_bytes));
   } else {
     stage.init_particles();
     stage.evaluate();  // pressure and density of the initial state, for the first output
     if (cfg.dam_front) front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
+    if (cfg.bubble) bubble_csv = std::make_unique<CsvWriter>(bubble_path, bubble_columns, comm);
   }
   const std::uint64_t n = stage.global_count();
   const long first_step = stage.steps();
@@ -176,11 +192,24 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
     series.add_step(stage.time(), h5, content);
     sched.last_out_t = stage.time();
   };
+  // The colour field of bubble.csv is smoothed at h = 2 dx: the SPH h = 1.2 dx leaves ripples of
+  // the particle lattice in the 0.5 contour that add about 1 % to its length.
+  const K colour_kernel(2.0 * cfg.spacing);
   auto write_diagnostics = [&]() {
-    if (!front_csv) return;
-    const DamFront f =
-        measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
-    front_csv->row({stage.time(), f.front, f.height});
+    if (front_csv) {
+      const DamFront f =
+          measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
+      front_csv->row({stage.time(), f.front, f.height});
+    }
+    if (bubble_csv) {
+      // Colour-field grid at half the particle spacing.
+      const BubbleMetrics b =
+          measure_bubble(stage.particles(), colour_kernel, 0.5 * cfg.spacing, comm);
+      std::vector<double> row{stage.time(), b.volume, b.radius_equiv};
+      for (int d = 0; d < D; ++d) row.push_back(b.centroid[d]);
+      for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) row.push_back(x);
+      bubble_csv->row(row);
+    }
   };
   std::string checkpoint = opt.restart_file;
   long ckpt_step = restart ? first_step : -1, ckpt_out_index = restart ? sched.out_index : -1;
@@ -188,9 +217,10 @@ RunSummary run_bubble_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Co
   auto write_ckpt = [&]() {
     if (stage.steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
     checkpoint = checkpoint_path(out.string(), stage.steps());
-    write_checkpoint<D>(checkpoint, stage.particles(),
-                        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get()),
-                        comm);
+    write_checkpoint<D>(
+        checkpoint, stage.particles(),
+        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(), bubble_csv.get()),
+        comm);
     prune_checkpoints(out.string(), stage.steps(), cfg.checkpoint_keep, comm);
     ckpt_step = stage.steps();
     ckpt_out_index = sched.out_index;

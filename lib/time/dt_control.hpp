@@ -17,7 +17,8 @@ struct DtLimits {
   double viscous = std::numeric_limits<double>::infinity();
   double acoustic = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
-  double dt() const { return std::min({viscous, acoustic, force}); }
+  double capillary = std::numeric_limits<double>::infinity();  ///< surface tension (below)
+  double dt() const { return std::min({viscous, acoustic, force, capillary}); }
 };
 
 /// nu_max = max eta/rho over the particles (0 for inviscid).
@@ -28,6 +29,13 @@ inline DtLimits stable_dt(double h, double c_max, double u_max, double a_max, do
   if (c_max + u_max > 0) l.acoustic = f.cfl * h / (c_max + u_max);
   if (a_max > 0) l.force = f.force * std::sqrt(h / a_max);
   return l;
+}
+
+/// Capillary limit (Brackbill et al. 1992; Adami et al. 2010 eq. 19):
+///   dt <= 0.25 sqrt(rho_min h^3 / (2 pi sigma)).
+inline double capillary_dt(double h, double rho_min, double sigma) {
+  return sigma > 0 ? 0.25 * std::sqrt(rho_min * h * h * h / (2.0 * M_PI * sigma))
+                   : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace uwx
