@@ -47,6 +47,28 @@ physics:
 time: {end: 1.0}
 )";
 
+// Two phases: a gas bubble with surface tension rising in a liquid (Hu-Adams, interface force,
+// no-slip floor and ceiling): the colour-normal halo and mirror refresh are in the loop.
+const char* kCaseBubble = R"(case: bubble2
+dimension: 2
+domain: {lo: [0, 0], hi: [0.5, 0.6], walls: {y_lo: no_slip, y_hi: no_slip}}
+particles: {spacing: 0.02, kernel: gaussian, h_over_spacing: 1.2}
+materials:
+  liquid: {phase: liquid, density: 1000, sound_speed: 10, background_pressure: 1000,
+           dynamic_viscosity: 10}
+  bubble: {phase: gas, density: 100, reference_pressure: 14285.714285714286,
+           background_pressure: 1000, dynamic_viscosity: 1}
+fill:
+  - {material: liquid, lo: [0, 0], hi: [0.5, 0.6]}
+  - {material: bubble, shape: circle, centre: [0.25, 0.2], radius: 0.1}
+physics:
+  gravity: [0, -0.98]
+  density: summation
+  viscosity: {model: hu_adams}
+  surface_tension: 24.5
+time: {end: 1.0}
+)";
+
 /// Run `steps` steps on `comm`; rank 0 of comm returns every particle, sorted by id.
 template <int D, class K>
 std::vector<PackedParticle<D>> run(const char* text, long steps, MPI_Comm comm, double* t_out,
@@ -119,6 +141,10 @@ TEST(RankIndependence, DamBreak3DBitwise) {
 
 TEST(RankIndependence, DamBreak2DSummationHuAdamsBitwise) {
   expect_rank_independent<2, WendlandC2Kernel<2>>(kCase2D, 200);
+}
+
+TEST(RankIndependence, TwoPhaseBubbleBitwise) {
+  expect_rank_independent<2, GaussianKernel<2>>(kCaseBubble, 200);
 }
 
 }  // namespace uwx
