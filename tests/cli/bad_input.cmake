@@ -243,6 +243,37 @@ uwx_bad_input(fill_not_a_list
   EDIT "fill:\n  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}" "fill: water"
   EXPECT "case.yaml:13: fill: expected a non-empty list, got \"water\"")
 
+# Two phases: material phase and stiffness, circle/sphere fills, the interface keys.
+uwx_bad_input(material_bad_phase
+  EDIT "    sound_speed: 20" "    sound_speed: 20\n    phase: plasma"
+  EXPECT "case.yaml:13: materials.water.phase: expected one of liquid, gas, got \"plasma\"")
+uwx_bad_input(material_sound_speed_and_reference_pressure
+  EDIT "    sound_speed: 20" "    sound_speed: 20\n    reference_pressure: 1000"
+  EXPECT "case.yaml:13: materials.water.reference_pressure: give sound_speed or reference_pressure, not both")
+uwx_bad_input(fill_sphere_in_2d
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: sphere, centre: [0.2, 0.2], radius: 0.1}"
+  EXPECT "case.yaml:15: fill[1].shape: sphere needs dimension 3 (use circle)")
+uwx_bad_input(fill_circle_outside_the_blocks
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.8, 0.8], radius: 0.1}"
+  EXPECT "case.yaml:15: fill[1].centre: must lie in a block of an earlier fill entry")
+uwx_bad_input(fill_circle_negative_radius
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: -0.1}"
+  EXPECT "case.yaml:15: fill[1].radius: expected a positive number in m, got -0.1")
+uwx_bad_input(fill_circle_initial_pressure
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: 0.1, initial_pressure: zero}"
+  EXPECT "case.yaml:15: fill[1].initial_pressure: not for a circle")
+uwx_bad_input(two_phases_with_continuity_density
+  EDIT "fill:\n  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}"
+       "  air: {phase: gas, density: 1, sound_speed: 20}\nfill:\n  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.2, 0.2], radius: 0.1}"
+  ARGS --set physics.density=continuity
+  EXPECT "physics.density: a case with a liquid and a gas needs the summation density")
+uwx_bad_input(surface_tension_one_phase ARGS --set physics.surface_tension=0.07
+  EXPECT "physics.surface_tension: needs a liquid and a gas material")
+uwx_bad_input(surface_tension_negative ARGS --set physics.surface_tension=-1
+  EXPECT "--set physics.surface_tension: expected a non-negative number in N/m, got -1")
+uwx_bad_input(interface_sharpness_out_of_range ARGS --set physics.interface_sharpness=2
+  EXPECT "--set physics.interface_sharpness: expected a number in")
+
 # The file itself.
 uwx_bad_input(yaml_syntax_error
   EDIT "physics:\n" "physics\n"
