@@ -6,6 +6,7 @@
 // step stays valid).
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,9 +122,12 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
   const DtLimits l = c.dimension == 1   ? dt_estimate<1>(c)
                      : c.dimension == 3 ? dt_estimate<3>(c)
                                         : dt_estimate<2>(c);
-  log_line(comm, strfmt("  dt estimate: %.3e s (acoustic %.3e, force %.3e, viscous %.3e); "
+  const std::string capillary =
+      std::isfinite(l.capillary) ? strfmt(", capillary %.3e", l.capillary) : std::string();
+  log_line(comm, strfmt("  dt estimate: %.3e s (acoustic %.3e, force %.3e, viscous %.3e%s); "
                         "~%.0f steps to t = %g s",
-                        l.dt(), l.acoustic, l.force, l.viscous, c.t_end / l.dt(), c.t_end));
+                        l.dt(), l.acoustic, l.force, l.viscous, capillary.c_str(), c.t_end / l.dt(),
+                        c.t_end));
 }
 
 /// Refuse to mix with or overwrite an earlier run unless asked to. A restart may continue into a
