@@ -4,7 +4,8 @@ against the MooNMD level-4 reference series, and a table of the benchmark quanti
 
 usage: /usr/bin/python3 tools/plot_hysing.py OUT.png LABEL=RUN/bubble.csv [LABEL=...]
            [--reference /work/shared/reference/data/hysing2009_case1_MooNMD_L4_timeseries.csv]
-Prints, per run: y_c at the last row (t = 3), the largest v_c and its time, the smallest
+Prints, per run: y_c at the last row (t = 3), the largest v_c and its time (raw, and of the
+running mean over 0.2 time units, which removes the acoustic sloshing), the smallest
 circularity and its time, each with its relative error against the reference values
 (y_c(3) = 1.0818, v_max = 0.2417 at t = 0.9239, circularity min 0.9013 at t = 1.8999).
 """
@@ -32,8 +33,8 @@ def main():
         ax[k].plot(ref[:, 0], ref[:, col], "k-", lw=2.5, alpha=0.5, label="Hysing et al. 2009 (MooNMD L4)")
         ax[k].set_xlabel("t")
         ax[k].set_ylabel(name)
-    print("| run | y_c(3) | err | v_max (t) | err | circularity min (t) | err |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    print("| run | y_c(3) | err | v_max (t) | err | v_max, 0.2 running mean (t) | err | circularity min (t) | err |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for spec in a.runs:
         label, path = spec.split("=", 1)
         d = np.genfromtxt(path, delimiter=",", names=True)
@@ -43,8 +44,15 @@ def main():
         ax[2].plot(t, d["circularity"], label=label)
         i, j = np.argmax(d["v_c"]), np.argmin(d["circularity"])
         y3 = d["y_c"][-1]
+        # The running mean over 0.2 time units removes the acoustic sloshing of the weakly
+        # compressible run (period about 2 x width / c).
+        w = max(1, int(round(0.2 / np.median(np.diff(t)))))
+        vm = np.convolve(d["v_c"], np.ones(w) / w, mode="same")
+        vm[: w // 2] = vm[-(w // 2):] = np.nan
+        k = np.nanargmax(vm)
         print(f"| {label} | {y3:.4f} | {100 * (y3 / REF['y_c3'] - 1):+.1f} % | "
               f"{d['v_c'][i]:.4f} ({t[i]:.2f}) | {100 * (d['v_c'][i] / REF['v_max'] - 1):+.1f} % | "
+              f"{vm[k]:.4f} ({t[k]:.2f}) | {100 * (vm[k] / REF['v_max'] - 1):+.1f} % | "
               f"{d['circularity'][j]:.4f} ({t[j]:.2f}) | "
               f"{100 * (d['circularity'][j] / REF['c_min'] - 1):+.1f} % |")
     for x in ax:
