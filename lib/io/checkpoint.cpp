@@ -51,7 +51,8 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"out_index", i, &m.out_index},
           {"csv_bytes", u, &m.csv_bytes},
           {"gauges_csv_bytes", u, &m.gauges_csv_bytes},
-          {"transition_csv_bytes", u, &m.transition_csv_bytes}};
+          {"transition_csv_bytes", u, &m.transition_csv_bytes},
+          {"bubble_csv_bytes", u, &m.bubble_csv_bytes}};
 }
 
 /// One per-particle dataset with one value per particle; P is void* or const void*.
