@@ -139,6 +139,21 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     if (!found)
       r.fail(static_cast<const YAML::Node&>(f)["material"], path + ".material",
              "no material named \"" + fc.material + "\" under materials");
+    if (r.has(f, "sphere")) {
+      if (c.stage != StageKind::shock)
+        r.fail(static_cast<const YAML::Node&>(f)["sphere"], path + ".sphere",
+               "sphere fills are for the shock stage (stage: shock)");
+      YAML::Node sp = r.get_map(f, path, "sphere");
+      fc.sphere = true;
+      fc.centre = r.get_vector(sp, path + ".sphere", "centre", D, any_number("m"));
+      fc.radius = r.get_number(sp, path + ".sphere", "radius", positive("m"));
+      for (int d = 0; d < D; ++d) {
+        fc.lo[d] = fc.centre[d] - fc.radius;
+        fc.hi[d] = fc.centre[d] + fc.radius;
+      }
+      c.fill.push_back(fc);
+      continue;
+    }
     fc.lo = r.get_vector(f, path, "lo", D, any_number("m"));
     fc.hi = r.get_vector(f, path, "hi", D, any_number("m"));
     for (int d = 0; d < D; ++d) {
@@ -156,6 +171,7 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                    " m) along " + kAxes[d]);
     }
     for (std::size_t k = 0; k < c.fill.size(); ++k) {
+      if (c.fill[k].sphere) continue;  // spheres carve their material out of the blocks
       bool overlap = true;
       for (int d = 0; d < D; ++d)
         overlap = overlap && fc.lo[d] < c.fill[k].hi[d] && c.fill[k].lo[d] < fc.hi[d];
@@ -427,6 +443,7 @@ CaseConfig read_case(YamlReader& r) {
 }
 
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f) {
+  if (f.sphere) return 0;
   std::size_t n = 1;
   for (int d = 0; d < cfg.dimension; ++d)
     n *= static_cast<std::size_t>(std::llround((f.hi[d] - f.lo[d]) / cfg.spacing));

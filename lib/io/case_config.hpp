@@ -44,6 +44,11 @@ struct FillConfig {
   std::string material;
   int material_index = 0;
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};  ///< the block filled on the lattice [m]
+  /// A sphere fill (shock stage): no lattice of its own; the block sites inside the sphere take
+  /// its material (later sphere fills win). lo/hi are then the sphere's bounding box.
+  bool sphere = false;
+  std::array<double, 3> centre{0, 0, 0};
+  double radius = 0.0;
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
   int line = 0;  ///< line in the case file, for messages
 };
@@ -117,7 +122,8 @@ struct CaseConfig {
 /// left holding the resolved configuration (defaults filled in).
 CaseConfig read_case(YamlReader& reader);
 
-/// Number of lattice particles a fill block yields (for --check and allocation).
+/// Number of lattice particles a fill block yields (for --check and allocation); 0 for a sphere
+/// fill (its particles are counted in the blocks it lies in).
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f);
 
 std::string to_string(WallType w);

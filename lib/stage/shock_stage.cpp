@@ -59,30 +59,27 @@ ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
 
 template <int D, class Kernel>
 void ShockStage<D, Kernel>::init_particles() {
-  const double dx = cfg_.spacing;
   double cell_volume = 1.0;
-  for (int d = 0; d < D; ++d) cell_volume *= dx;
+  for (int d = 0; d < D; ++d) cell_volume *= cfg_.spacing;
   std::uint64_t next_id = 0;
-  for (const auto& f : cfg_.fill) {
-    const Eos& eos = eos_[f.material_index];
+  for_each_case_site<D>(cfg_, [&](const Vec<D>& x, int mat) {
+    const Eos& eos = eos_[mat];
     const double rho0 = reference_density(eos);
     const bool expl = explosive(eos) != nullptr;
-    for_each_lattice_site<D>(f, dx, [&](const Vec<D>& x) {
-      const std::size_t i = ps_.size();
-      ps_.resize(i + 1);
-      ps_.x[i] = x;
-      ps_.rho[i] = rho0;
-      ps_.m[i] = rho0 * cell_volume;
-      ps_.vol[i] = cell_volume;
-      ps_.e[i] = 0.0;
-      ps_.h[i] = cfg_.h();
-      ps_.phase[i] = static_cast<std::uint8_t>(expl ? Phase::explosive : Phase::water);
-      ps_.mat[i] = static_cast<std::uint8_t>(f.material_index);
-      ps_.id[i] = next_id;
-      ps_.key[i] = next_id * 32;
-      ++next_id;
-    });
-  }
+    const std::size_t i = ps_.size();
+    ps_.resize(i + 1);
+    ps_.x[i] = x;
+    ps_.rho[i] = rho0;
+    ps_.m[i] = rho0 * cell_volume;
+    ps_.vol[i] = cell_volume;
+    ps_.e[i] = 0.0;
+    ps_.h[i] = cfg_.h();
+    ps_.phase[i] = static_cast<std::uint8_t>(expl ? Phase::explosive : Phase::water);
+    ps_.mat[i] = static_cast<std::uint8_t>(mat);
+    ps_.id[i] = next_id;
+    ps_.key[i] = next_id * 32;
+    ++next_id;
+  });
   ps_.n_owned = ps_.size();
   n_global_ = next_id;
   keep_own_sites(decomp_, ps_);

@@ -86,6 +86,21 @@ void for_each_lattice_site(const FillConfig& fill, double dx, F&& f) {
   }
 }
 
+/// Calls f(x, material_index) for the lattice sites of the block fills of a case, block by block;
+/// a site inside a sphere fill takes that fill's material (the last such sphere's).
+template <int D, class F>
+void for_each_case_site(const CaseConfig& cfg, F&& f) {
+  for (const FillConfig& block : cfg.fill) {
+    if (block.sphere) continue;
+    for_each_lattice_site<D>(block, cfg.spacing, [&](const Vec<D>& x) {
+      int mat = block.material_index;
+      for (const FillConfig& s : cfg.fill)
+        if (s.sphere && (x - make_vec<D>(s.centre)).norm() <= s.radius) mat = s.material_index;
+      f(x, mat);
+    });
+  }
+}
+
 /// The state for a checkpoint (collective: sums the per-rank counters).
 inline StageState collect_stage_state(double t, long step, double first_dt,
                                       const StageCounters& counters, MPI_Comm comm) {

@@ -1,7 +1,8 @@
 // The same case on any number of ranks gives bitwise the same particles: a small 3D and 2D dam
 // break run for 200 steps, and a 1D TNT-water shock tube (shock stage: variable h, burn) for 1200,
-// on MPI_COMM_WORLD are compared, particle by particle (sorted by id), with the same run on rank
-// 0 alone.
+// and a 3D spherical charge in water (shock stage, octant with mirror symmetry planes, a sphere
+// fill) for 60, on MPI_COMM_WORLD are compared, particle by particle (sorted by id), with the same
+// run on rank 0 alone.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -61,6 +62,27 @@ fill:
   - {material: tnt, lo: [0], hi: [0.1]}
   - {material: water, lo: [0.1], hi: [0.2]}
 detonation: {point: [0.0]}
+time: {end: 1.0e-4}
+decomposition: {rebalance_every: 5}
+)";
+
+const char* kShockSphere3D = R"(case: sph3
+dimension: 3
+stage: shock
+domain:
+  lo: [0, 0, 0]
+  hi: [0.1, 0.1, 0.1]
+  walls: {x_lo: free_slip, x_hi: free_slip, y_lo: free_slip, y_hi: free_slip,
+          z_lo: free_slip, z_hi: free_slip}
+particles: {spacing: 0.0125}
+materials:
+  tnt: {eos: jwl, density: 1630}
+  water: {eos: mie_gruneisen, density: 1000}
+fill:
+  - {material: water, lo: [0, 0, 0], hi: [0.1, 0.1, 0.1]}
+  - {material: tnt, sphere: {centre: [0, 0, 0], radius: 0.022}}
+physics: {viscosity: {model: monaghan, alpha: 1.0, beta: 10.0, epsilon: 0.1}}
+detonation: {point: [0, 0, 0]}
 time: {end: 1.0e-4}
 decomposition: {rebalance_every: 5}
 )";
@@ -143,6 +165,11 @@ TEST(RankIndependence, ShockTube1DBitwise) {
   // 1200 steps (t = 19 us): the wave has crossed the TNT and the interface, particles have
   // migrated across the cuts.
   expect_rank_independent<1, ShockStage<1, GaussianKernel<1>>>(kShock1D, 1200);
+}
+
+TEST(RankIndependence, ShockSphere3DBitwise) {
+  // 60 steps (t = 25 us): the charge has burnt and the shock has crossed the rank cuts.
+  expect_rank_independent<3, ShockStage<3, GaussianKernel<3>>>(kShockSphere3D, 60);
 }
 
 }  // namespace uwx
