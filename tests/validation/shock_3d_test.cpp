@@ -8,7 +8,7 @@
 //    docs/validation.md shows the ratio rising with resolution. The test pins it to 0.26 +- 25 %
 //    (a shock wrong by a factor of two fails);
 //  - the decay constant theta at 8 R0 against Cole's 92.5 us W^(1/3) (W^(1/3)/R)^-0.22 within
-//    35 % (+14 % measured, +-20 % over the resolution study);
+//    35 % (+14 % measured; -29 % to +14 % over the resolution study);
 //  - the peak falls off as R^-n between 6 and 10 R0 with 0.9 < n < 1.7 (1.32 measured; a
 //    spherical acoustic wave gives 1, Cole 1.13, a cylindrical one 0.5).
 #include <gtest/gtest.h>
