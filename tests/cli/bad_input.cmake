@@ -246,6 +246,10 @@ uwx_bad_input(fill_blocks_overlap
   EDIT "  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}"
        "  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}\n  - {material: water, lo: [0.25, 0.25], hi: [0.75, 0.75]}"
   EXPECT "case.yaml:15: fill[1]: overlaps fill[0] (line 14)")
+uwx_bad_input(fill_sphere_in_bubble_stage
+  EDIT "  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}"
+       "  - {material: water, lo: [0.0, 0.0], hi: [0.5, 0.5]}\n  - {material: water, sphere: {centre: [0.2, 0.2], radius: 0.1}}"
+  EXPECT "case.yaml:15: fill[1].sphere: sphere fills are for the shock stage (stage: shock)")
 uwx_bad_input(fill_undefined_material
   EDIT "material: water" "material: oil"
   EXPECT "case.yaml:14: fill[0].material: no material named \"oil\" under materials")

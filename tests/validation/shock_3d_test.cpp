@@ -40,6 +40,8 @@ TEST(ShockSphere3D, PeakPressureAndDecayAgainstCole) {
   for (std::size_t i = 0; i < ps.n_owned; ++i)
     if (ps.mat[i] == 0) w += 8.0 * ps.m[i];
   MPI_Allreduce(MPI_IN_PLACE, &w, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  // The sphere fill (R0 = 2.07 cm) holds the one site (dx/2, dx/2, dx/2) of the octant.
+  EXPECT_NEAR(w, 8.0 * 1630.0 * std::pow(cfg.spacing, 3), 1e-12);
   const double r0 = std::cbrt(3.0 * w / (4.0 * M_PI * 1630.0));
   std::vector<GaugePoint> gauges;
   for (const GaugeConfig& g : cfg.gauges) gauges.push_back({g.name, g.x});
