@@ -6,8 +6,8 @@
 # The charge is the lattice sites within R0 of the centre (fill sphere); its lattice mass is
 # (number of TNT sites) x 8 x 1630 dx^3 (60.4 g here; other resolutions in docs/validation.md).
 # Gauges on the body diagonal at R/R0 = 6, 8, 10, 12 (the octant reaches 12 R0 on the axes).
-# Finer runs: --set particles.spacing=...; far gauges (R/R0 up to 25): a 0.6 m octant,
-# --set domain.hi=[0.6,0.6,0.6] --set 'fill=[...]' as in docs/validation.md.
+# Finer runs: --set particles.spacing=...; far gauges (R/R0 up to 20): a 0.45 m octant,
+# --set domain.hi=[0.45,0.45,0.45] --set fill=... --set gauges=... as in docs/validation.md.
 case: shock_3d_sphere
 dimension: 3
 stage: shock
