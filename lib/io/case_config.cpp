@@ -88,8 +88,8 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       // a gas given the liquid's P0 has the liquid's pressure scale.
       const bool has_c = r.has(m, "sound_speed"), has_p0 = r.has(m, "reference_pressure");
       if (has_c && has_p0)
-        r.fail(static_cast<const YAML::Node&>(m)["reference_pressure"], path + ".reference_pressure",
-               "give sound_speed or reference_pressure, not both");
+        r.fail(static_cast<const YAML::Node&>(m)["reference_pressure"],
+               path + ".reference_pressure", "give sound_speed or reference_pressure, not both");
       if (has_p0) {
         const double p0 = r.get_number(m, path, "reference_pressure", positive("Pa"));
         mc.sound_speed = std::sqrt(mc.gamma * p0 / mc.density);

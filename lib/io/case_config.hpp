@@ -121,7 +121,7 @@ struct CaseConfig {
   bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
   std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   TransitionConfig transition;
-  bool bubble = false;     ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
+  bool bubble = false;  ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)
@@ -144,7 +144,8 @@ struct CaseConfig {
 /// left holding the resolved configuration (defaults filled in).
 CaseConfig read_case(YamlReader& reader);
 
-/// Number of lattice particles a fill block yields (for --check and allocation).
+/// Number of lattice particles a fill block yields (for --check and allocation); 0 for a sphere
+/// fill (its particles are counted in the blocks it lies in).
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f);
 
 std::string to_string(WallType w);

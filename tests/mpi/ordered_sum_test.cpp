@@ -14,7 +14,8 @@ namespace uwx {
 namespace {
 
 IdValues<2> entry(std::uint64_t id) {
-  // Magnitudes from 1e-8 to 1e8, both signs, all mantissa bits: rounding depends on the order of the adds.
+  // Magnitudes from 1e-8 to 1e8, both signs, all mantissa bits: rounding depends on the order of
+  // the adds.
   const double a = std::sin(double(id) + 1.0) * std::pow(10.0, double(id % 17) - 8.0);
   return {id, {a, 1.0 / double(id + 1)}};
 }
