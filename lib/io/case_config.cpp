@@ -248,6 +248,8 @@ void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.av_beta = r.get_number(v, "physics.viscosity", "beta", non_negative(""), shock ? 10.0 : 0.0);
   c.av_epsilon =
       r.get_number(v, "physics.viscosity", "epsilon", between(1e-6, 1.0, ""), shock ? 0.1 : 0.01);
+  c.momentum_reference_pressure =
+      r.get_number(ph, "physics", "momentum_reference_pressure", any_number("Pa"), 0.0);
   c.interface_sharpness =
       r.get_number(ph, "physics", "interface_sharpness", between(0, 1, ""), 0.08);
   c.surface_tension = r.get_number(ph, "physics", "surface_tension", non_negative("N/m"), 0.0);

@@ -179,6 +179,7 @@ void BubbleStage<D, Kernel>::colour_gradient_pass() {
 template <int D, class Kernel>
 template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
 void BubbleStage<D, Kernel>::force_pass_impl() {
+  const double p_momentum = cfg_.momentum_reference_pressure;  // 0: the thesis's form
   const std::size_t n = ps_.n_owned;
   const double r2max = kernel_.radius2, h = h_, eps2h2 = eps2h2_;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
@@ -192,7 +193,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
     if (i >= n) continue;
     const Vec<D> vi = v[i];
     const double vol_i2 = ps_.vol[i] * ps_.vol[i];
-    const double pv_i = ps_.p[i] * vol_i2;
+    const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // DESIGN.md §4: background
     const double eta_i = eta_[ps_.mat[i]], rho_i = ps_.rho[i], c_i = ps_.c[i];
     Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
     Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
@@ -206,7 +207,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
       ++visits;
       const double fac = kernel_.fac_r2(r2);
       const double vol_j2 = ps_.vol[j] * ps_.vol[j];
-      force += hu_adams_pressure_force<D>(pv_i, ps_.p[j] * vol_j2, fac, xij);
+      force += hu_adams_pressure_force<D>(pv_i, (ps_.p[j] - p_momentum) * vol_j2, fac, xij);
       const Vec<D> vij = vi - v[j];
       if constexpr (VM == ViscosityModel::hu_adams)
         force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vol_i2, vol_j2, fac, r2, eps2h2,

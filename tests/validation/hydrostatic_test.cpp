@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "io/case_config.hpp"
 #include "io/yaml_reader.hpp"
@@ -18,9 +20,11 @@ struct HydroResult {
   long steps = 0;
 };
 
-HydroResult run_tank(const std::string& density_model, long steps) {
+HydroResult run_tank(const std::string& density_model, long steps,
+                     const std::vector<std::string>& overrides = {}) {
   YamlReader r = YamlReader::from_file(std::string(UWX_SOURCE_DIR) + "/inputs/hydrostatic_2d.yaml");
   r.set_override("physics.density=" + density_model);
+  for (const std::string& o : overrides) r.set_override(o);
   const CaseConfig cfg = read_case(r);
   BubbleStage<2, GaussianKernel<2>> stage(cfg, MPI_COMM_WORLD);
   stage.init_particles();
@@ -33,7 +37,7 @@ HydroResult run_tank(const std::string& density_model, long steps) {
   double sum2 = 0;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     out.v_max = std::max(out.v_max, ps.v[i].norm());
-    const double p_ref = rho0 * g * (H - ps.x[i][1]);
+    const double p_ref = rho0 * g * (H - ps.x[i][1]) + cfg.materials[0].background_pressure;
     const double err = (ps.p[i] - p_ref) / (rho0 * g * H);
     sum2 += err * err;
     // Interior: away from the free surface (kernel truncation) by one support radius.
@@ -47,7 +51,9 @@ HydroResult run_tank(const std::string& density_model, long steps) {
   for (const GaugeConfig& gc : cfg.gauges) points.push_back({gc.name, gc.x});
   const GaugeReading gr = stage.read_pressure(points);
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const double err = (gr.values[k] - rho0 * g * (H - points[k].x[1])) / (rho0 * g * H);
+    const double err =
+        (gr.values[k] - cfg.materials[0].background_pressure - rho0 * g * (H - points[k].x[1])) /
+        (rho0 * g * H);
     out.gauge_err_max = std::max(out.gauge_err_max, std::abs(err));
     std::printf("  gauge %s at y = %.2f m: %.1f Pa (error %.2g of rho g H)\n",
                 points[k].name.c_str(), points[k].x[1], gr.values[k], err);
@@ -69,6 +75,21 @@ TEST(Hydrostatic, ContinuityTankStaysAtRest) {
   EXPECT_LT(r.p_err_rms, 0.015);                     // < 1.5% of rho g H
   EXPECT_LT(r.p_err_max_interior, 0.05);
   EXPECT_LT(r.gauge_err_max, 0.02);  // the gauges: kernel-interpolated, Shepard-normalised
+}
+
+// A constant ambient pressure in the water EOS (the modified Tait form, thesis eq. 2.42, with
+// P_atm) pushes the free surface outward unless the momentum equation subtracts it (DESIGN.md
+// §4): with physics.momentum_reference_pressure equal to it the tank stays at rest as without.
+TEST(Hydrostatic, AmbientPressureNeedsTheMomentumReference) {
+  const std::string ambient = "materials.water.background_pressure=101325";
+  const HydroResult with_ref =
+      run_tank("continuity", 3000, {ambient, "physics.momentum_reference_pressure=101325"});
+  EXPECT_LT(with_ref.v_max / std::sqrt(9.81 * 1.0), 2e-3);
+  EXPECT_LT(with_ref.p_err_rms, 0.015);
+  EXPECT_LT(with_ref.p_err_max_interior, 0.05);
+  // Without it the surface particles are blown off (measured: |v|max 5 m/s by t = 0.3 s).
+  const HydroResult without = run_tank("continuity", 600, {ambient});
+  EXPECT_GT(without.v_max, 0.1);
 }
 
 }  // namespace uwx
