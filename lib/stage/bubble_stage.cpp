@@ -120,10 +120,8 @@ void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageStat
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::rebalance_if_needed() {
-  balance_.every = cfg_.rebalance_every;
-  balance_.weights = cfg_.orb_weights;
-  balance_.n_global = n_global_;
-  migrate_and_rebalance(decomp_, ps_, step_, balance_, counters_, timers_, comm_);
+  migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
+                        timers_, comm_);
 }
 
 template <int D, class Kernel>

@@ -110,7 +110,7 @@ class BubbleStage {
   StageCounters counters_;
   StageTimers timers_;
   std::uint64_t n_global_ = 0;
-  Balancing balance_;
+  double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 };
 
 }  // namespace uwx

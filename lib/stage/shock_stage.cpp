@@ -332,10 +332,8 @@ void ShockStage<D, Kernel>::reorder() {
 
 template <int D, class Kernel>
 double ShockStage<D, Kernel>::step() {
-  balance_.every = cfg_.rebalance_every;
-  balance_.weights = cfg_.orb_weights;
-  balance_.n_global = n_global_;
-  migrate_and_rebalance(decomp_, ps_, step_, balance_, counters_, timers_, comm_);
+  migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
+                        timers_, comm_);
   if (step_ % cfg_.reorder_every == 0) reorder();
   burn();
   const bool cont = cfg_.density == DensityModel::continuity;

@@ -125,7 +125,7 @@ class ShockStage {
   StageCounters counters_;
   StageTimers timers_;
   std::uint64_t n_global_ = 0;
-  Balancing balance_;
+  double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 };
 
 }  // namespace uwx

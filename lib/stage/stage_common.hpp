@@ -186,20 +186,15 @@ std::vector<double> load_weights(const ParticleSet<D>& ps, OrbWeights mode, std:
   return w;
 }
 
-/// Where and how a stage balances its load.
-struct Balancing {
-  long every = 20;  ///< steps between load checks
-  OrbWeights weights = OrbWeights::neighbours;
-  std::uint64_t n_global = 0;       ///< particles over all ranks
-  double last_cut_imbalance = 0.0;  ///< max/mean load right after the last re-cut
-};
-
-/// Migrate particles that left their box and, every `b.every` steps when the load is uneven,
-/// re-cut the boxes (collective). A re-cut that could not get below the threshold (the cuts lie
-/// between distinct coordinates) is not repeated until the load has drifted 1 % further.
+/// Migrate particles that left their box and, every `decomposition.rebalance_every` steps when
+/// the load is uneven, re-cut the boxes (collective). A re-cut that could not get below the
+/// threshold (the cuts lie between distinct coordinates) is not repeated until the load has
+/// drifted 1 % further; `last_cut_imbalance` is the stage's record of that.
 template <int D>
-void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long step, Balancing& b,
-                           StageCounters& counters, StageTimers& timers, MPI_Comm comm) {
+void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long step,
+                           const CaseConfig& cfg, std::uint64_t n_global,
+                           double& last_cut_imbalance, StageCounters& counters, StageTimers& timers,
+                           MPI_Comm comm) {
   if (decomp.size() == 1) return;
   struct Timer {  // adds the time spent here to the exchange share
     double& total;
@@ -207,20 +202,20 @@ void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long st
     ~Timer() { total += MPI_Wtime() - t0; }
   } timer{timers.exchange_seconds};
   counters.migrated += decomp.migrate(ps);
-  if (step % b.every != 0) return;
-  const std::vector<double> w = load_weights(ps, b.weights, b.n_global, comm);
+  if (step % cfg.rebalance_every != 0) return;
+  const std::vector<double> w = load_weights(ps, cfg.orb_weights, n_global, comm);
   const double load = std::accumulate(w.begin(), w.end(), 0.0);
   if (!decomp.needs_rebalance(load)) return;
   const double before = decomp.imbalance(load);
-  if (before <= 1.01 * b.last_cut_imbalance) return;
+  if (before <= 1.01 * last_cut_imbalance) return;
   decomp.partition(std::vector<Vec<D>>(ps.x.begin(), ps.x.begin() + ps.n_owned), w,
                    std::vector<std::uint64_t>(ps.id.begin(), ps.id.begin() + ps.n_owned));
   counters.migrated += decomp.migrate(ps);
   ++counters.rebalances;
-  const std::vector<double> w_after = load_weights(ps, b.weights, b.n_global, comm);
-  b.last_cut_imbalance = decomp.imbalance(std::accumulate(w_after.begin(), w_after.end(), 0.0));
+  const std::vector<double> w_after = load_weights(ps, cfg.orb_weights, n_global, comm);
+  last_cut_imbalance = decomp.imbalance(std::accumulate(w_after.begin(), w_after.end(), 0.0));
   log_line(comm, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)", step,
-                        decomp.size(), before, b.last_cut_imbalance));
+                        decomp.size(), before, last_cut_imbalance));
 }
 
 /// Throw StateError for the first owned particle with a non-finite state or outside the domain.
