@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "core/particles.hpp"
 #include "decomp/ordered_sum.hpp"
 
@@ -21,18 +22,21 @@ struct GasState {
   std::array<double, 3> centroid{};  ///< Σ x V / Σ V [m] (0 without gas)
 };
 
-/// Collective over `comm`; the owned particles of `ps` only.
+/// Collective over `comm`; the owned particles of `ps` only. A 1D cylinder or sphere weighs each
+/// particle by its shell (V = Σ 4π r² m/ρ; the centroid is then the centre, 0).
 template <int D>
-GasState measure_gas(const ParticleSet<D>& ps, MPI_Comm comm) {
+GasState measure_gas(const ParticleSet<D>& ps, MPI_Comm comm,
+                     Geometry geometry = Geometry::planar) {
   constexpr int K = 2 + D;  // V, p V, x V
   std::vector<IdValues<K>> mine;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     if (ps.phase[i] != static_cast<std::uint8_t>(Phase::gas)) continue;
     IdValues<K> e{ps.id[i], {}};
-    const double v = ps.m[i] / ps.rho[i];
+    const double v = ps.m[i] / ps.rho[i] * shell_measure(geometry, ps.x[i][0]);
     e.v[0] = v;
     e.v[1] = ps.p[i] * v;
-    for (int d = 0; d < D; ++d) e.v[2 + d] = ps.x[i][d] * v;
+    if (geometry == Geometry::planar)
+      for (int d = 0; d < D; ++d) e.v[2 + d] = ps.x[i][d] * v;
     mine.push_back(e);
   }
   unsigned long long n = mine.size();

@@ -46,6 +46,22 @@ void read_domain(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       c.walls[2 * d + s] =
           parse_wall(r.get_choice(walls, "domain.walls", face, kinds, "free_slip"));
     }
+  // Written to the resolved case only when given (planar cases resolve as before).
+  if (!r.has(dom, "geometry")) return;
+  const std::string g =
+      r.get_choice(dom, "domain", "geometry", {"planar", "cylindrical", "spherical"});
+  c.geometry = g == "spherical"     ? Geometry::spherical
+               : g == "cylindrical" ? Geometry::cylindrical
+                                    : Geometry::planar;
+  if (c.geometry == Geometry::planar) return;
+  const YAML::Node& cdom = dom;
+  if (D != 1 || c.stage != StageKind::shock)
+    r.fail(cdom["geometry"], "domain.geometry",
+           g + " needs dimension: 1 and stage: shock (the radius is the coordinate)");
+  if (c.lo[0] != 0.0) r.fail(cdom["lo"], "domain.lo", g + " geometry needs the centre at lo = [0]");
+  if (c.walls[0] != WallType::free_slip)
+    r.fail(cdom["geometry"], "domain.walls.x_lo",
+           g + " geometry needs x_lo: free_slip (the mirror at the centre)");
 }
 
 void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -54,6 +70,13 @@ void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.kernel = parse_kernel(r.get_choice(p, "particles", "kernel",
                                        {"gaussian", "wendland_c2", "cubic_spline"}, "gaussian"));
   c.h_over_spacing = r.get_number(p, "particles", "h_over_spacing", between(0.5, 3.0, ""), 1.2);
+  // Written to the resolved case only when given (older cases resolve as before).
+  if (r.has(p, "h_floor")) {
+    if (c.stage != StageKind::shock)
+      r.fail(static_cast<const YAML::Node&>(p)["h_floor"], "particles.h_floor",
+             "applies to the shock stage's variable smoothing length only (stage: shock)");
+    c.h_floor = r.get_number(p, "particles", "h_floor", between(0.0, 1.0, ""));
+  }
   // Guard against a spacing that would make an absurd particle count (likely a unit slip).
   double cells = 1;
   for (int d = 0; d < c.dimension; ++d) cells *= (c.hi[d] - c.lo[d]) / c.spacing;
@@ -326,10 +349,10 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
 void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (!r.has(root, "transition")) return;
   const YAML::Node& croot = root;
-  if (c.stage != StageKind::shock || c.dimension != 3)
+  if (c.stage != StageKind::shock || !(c.dimension == 3 || c.geometry == Geometry::spherical))
     r.fail(croot["transition"], "transition",
-           "the transition criterion needs stage: shock and dimension: 3 (the K1 law is for a "
-           "spherical bubble)");
+           "the transition criterion needs stage: shock and dimension: 3 or domain.geometry: "
+           "spherical (the K1 law is for a spherical bubble)");
   YAML::Node t = r.get_map(root, "", "transition", true);
   TransitionConfig& tc = c.transition;
   tc.enabled = true;
@@ -339,6 +362,9 @@ void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   tc.k1 = r.get_number(t, "transition", "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
   const std::string sym = r.get_choice(t, "transition", "symmetry", {"1", "2", "4", "8"}, "1");
   tc.symmetry = std::stod(sym);
+  if (c.geometry == Geometry::spherical && tc.symmetry != 1.0)
+    r.fail(static_cast<const YAML::Node&>(t)["symmetry"], "transition.symmetry",
+           "must be 1 with domain.geometry: spherical (the 1D sphere is the whole charge)");
   const std::string rm =
       r.get_choice(t, "transition", "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
   tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "eos/jwl.hpp"
 #include "eos/mie_gruneisen.hpp"
 #include "kernel/kernel.hpp"
@@ -82,10 +83,15 @@ struct CaseConfig {
   StageKind stage = StageKind::bubble;  ///< which solver runs the case
   std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};
   std::array<WallType, 6> walls{};  ///< x_lo, x_hi, y_lo, y_hi, z_lo, z_hi
+  /// 1D shock stage: slab, cylinder or sphere about x = 0 (core/geometry.hpp).
+  Geometry geometry = Geometry::planar;
 
   double spacing = 0.01;  ///< initial particle spacing dx [m]
   KernelType kernel = KernelType::gaussian;
   double h_over_spacing = 1.2;
+  /// Shock stage: the variable h never falls below h_floor * h0 (0: no floor). For 1D spheres,
+  /// whose water shells thin as 1/r^2 around the expanding products (docs/theory.md).
+  double h_floor = 0.0;
 
   std::vector<MaterialConfig> materials;
   std::vector<FillConfig> fill;

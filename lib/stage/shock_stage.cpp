@@ -49,7 +49,8 @@ ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
       walls_(domain_, cfg.walls, support_),
       decomp_(domain_, support_ + cfg.cfl * cfg.h(), cfg.rebalance_threshold, comm),
       gravity_(make_vec<D>(cfg.gravity)),
-      det_point_(make_vec<D>(cfg.detonation_point)) {
+      det_point_(make_vec<D>(cfg.detonation_point)),
+      geometry_(D == 1 ? cfg.geometry : Geometry::planar) {
   for (const auto& m : cfg.materials) {
     eos_.push_back(make_eos(m));
     const JwlEos* j = explosive(eos_.back());
@@ -140,8 +141,9 @@ void ShockStage<D, Kernel>::update_h_and_support() {
   // h_i = h0 (rho0/rho_i)^(1/D), from the density the particle has now (continuity: this
   // evaluation's; summation: the last evaluation's).
   double local = 0.0;
+  const double h_min = cfg_.h_floor * cfg_.h();
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    ps_.h[i] = smoothing_length<D>(kappa_, ps_.m[i], ps_.rho[i]);
+    ps_.h[i] = std::max(smoothing_length<D>(kappa_, ps_.m[i], ps_.rho[i]), h_min);
     local = std::max(local, ps_.h[i]);
   }
   MPI_Allreduce(&local, &h_max_, 1, MPI_DOUBLE, MPI_MAX, comm_);
@@ -200,11 +202,18 @@ void ShockStage<D, Kernel>::eos_pass() {
 }
 
 template <int D, class Kernel>
-template <bool Continuity, bool Viscous>
+template <bool Continuity, bool Viscous, bool Curved>
 void ShockStage<D, Kernel>::force_pass_impl() {
+  // Curved (1D cylinder or sphere, a = 1 or 2; docs/theory.md): with the shell weights
+  // w_i = |r_i|^a the pair terms carry w_i p_i V_i^2 and the viscosity (w_i + w_j)/2, divided by
+  // w_i, and the hoop term a p_i/(rho_i r_i) completes -(1/rho) dp/dr; the energy equation takes
+  // the same pair terms and -a p_i u_i/(rho_i r_i), so that the shells' kinetic + internal energy
+  // sum_i w_i m_i (u_i^2/2 + e_i) is conserved by the semi-discrete form, as in the planar case.
   const std::size_t n = ps_.n_owned;
   const double K = Kernel::support, eps2 = cfg_.av_epsilon * cfg_.av_epsilon;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
+  const int a = geometry_exponent(geometry_);
+  const double r_min = 1e-3 * cfg_.spacing;
   std::uint64_t visits = 0;
   acc_.resize(n);
   drho_.resize(n);
@@ -212,11 +221,16 @@ void ShockStage<D, Kernel>::force_pass_impl() {
   phi_max_.resize(n);
   const auto& x = ps_.x;
   const auto& v = ps_.v;
+  const auto weight = [&](std::uint32_t k) {
+    const double r = std::max(std::abs(x[k][0]), r_min);
+    return a == 2 ? r * r : r;
+  };
   for (const std::uint32_t i : cells_.sorted()) {
     if (i >= n) continue;
     const Vec<D> vi = v[i];
     const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
-    const double pv_i = ps_.p[i] * ps_.vol[i] * ps_.vol[i];
+    const double w_i = Curved ? weight(i) : 1.0;
+    const double pv_i = w_i * ps_.p[i] * ps_.vol[i] * ps_.vol[i];
     const double rq = K * 0.5 * (hi + h_max_);
     Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure (2.25)
     Vec<D> av = Vec<D>::Zero();     // dv_i/dt from the Monaghan viscosity (2.26)
@@ -229,7 +243,8 @@ void ShockStage<D, Kernel>::force_pass_impl() {
       const double fac = kernel_.fac(r2, hij);
       if (fac == 0.0) return;  // outside the pair's support (or the particle itself)
       ++visits;
-      const double pv = pv_i + ps_.p[j] * ps_.vol[j] * ps_.vol[j];
+      const double w_j = Curved ? weight(j) : 1.0;
+      const double pv = pv_i + w_j * ps_.p[j] * ps_.vol[j] * ps_.vol[j];
       const Vec<D> vij = vi - v[j];
       const double vx = vij.dot(xij);
       force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
@@ -239,16 +254,26 @@ void ShockStage<D, Kernel>::force_pass_impl() {
         const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
                                       0.5 * (rho_i + ps_.rho[j]), alpha, beta);
         if (pi != 0.0) {
-          av -= (ps_.m[j] * pi * fac) * xij;
-          heat += viscous_heating_term(ps_.m[j], pi, fac, vx);
+          const double mj = Curved ? ps_.m[j] * 0.5 * (w_i + w_j) / w_i : ps_.m[j];
+          av -= (mj * pi * fac) * xij;
+          heat += viscous_heating_term(mj, pi, fac, vx);
           phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
         }
       }
       if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
     });
-    acc_[i] = force / ps_.m[i] + av + gravity_;
-    de_[i] = work / ps_.m[i] + heat;
+    acc_[i] = force / (w_i * ps_.m[i]) + av + gravity_;
+    de_[i] = work / (w_i * ps_.m[i]) + heat;
     drho_[i] = Continuity ? rho_i * div : 0.0;
+    if constexpr (Curved) {
+      // The curvature parts: div u = du/dr + a u/r, -(1/rho) dp/dr = -(1/(w rho)) d(w p)/dr
+      // + a p/(rho r) (the hoop term).
+      const double r_i = std::max(x[i][0], r_min);
+      const double p_rho_r = ps_.p[i] / (rho_i * r_i);
+      acc_[i][0] += a * p_rho_r;
+      de_[i] -= a * p_rho_r * vi[0];
+      if constexpr (Continuity) drho_[i] -= a * rho_i * vi[0] / r_i;
+    }
     phi_max_[i] = phi_max;
     ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before) + 1;  // + 1: itself
   }
@@ -259,10 +284,17 @@ template <int D, class Kernel>
 void ShockStage<D, Kernel>::force_pass() {
   const bool cont = cfg_.density == DensityModel::continuity;
   const bool visc = cfg_.viscosity == ViscosityModel::monaghan;
+  if (geometry_ != Geometry::planar) {
+    if (cont)
+      visc ? force_pass_impl<true, true, true>() : force_pass_impl<true, false, true>();
+    else
+      visc ? force_pass_impl<false, true, true>() : force_pass_impl<false, false, true>();
+    return;
+  }
   if (cont)
-    visc ? force_pass_impl<true, true>() : force_pass_impl<true, false>();
+    visc ? force_pass_impl<true, true, false>() : force_pass_impl<true, false, false>();
   else
-    visc ? force_pass_impl<false, true>() : force_pass_impl<false, false>();
+    visc ? force_pass_impl<false, true, false>() : force_pass_impl<false, false, false>();
 }
 
 template <int D, class Kernel>
@@ -331,6 +363,15 @@ void ShockStage<D, Kernel>::reorder() {
 }
 
 template <int D, class Kernel>
+void ShockStage<D, Kernel>::rescale_line_masses() {
+  if (geometry_ == Geometry::planar) return;
+  const double r_min = 1e-3 * cfg_.spacing;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i)
+    ps_.m[i] = m_start_[i] * line_mass_factor(geometry_, std::max(start_.x[i][0], r_min),
+                                              std::max(ps_.x[i][0], r_min));
+}
+
+template <int D, class Kernel>
 double ShockStage<D, Kernel>::step() {
   migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
                         timers_, comm_);
@@ -347,14 +388,17 @@ double ShockStage<D, Kernel>::step() {
     uwx::throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
   start_.save(ps_);
   e_start_.assign(ps_.e.begin(), ps_.e.begin() + n);
+  m_start_.assign(ps_.m.begin(), ps_.m.begin() + n);
   advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
   for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + 0.5 * dt * de_[i];
   counters_.wall_putbacks += walls_.enforce(ps_);
+  rescale_line_masses();
   eval_t_ = t_ + 0.5 * dt;
   evaluate();
   advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
   for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + dt * de_[i];
   counters_.wall_putbacks += walls_.enforce(ps_);
+  rescale_line_masses();
   t_ += dt;
   ++step_;
   check_particles(ps_, start_.x, domain_, walls_, step_, t_);
@@ -375,11 +419,12 @@ template <int D, class Kernel>
 EnergyBudget ShockStage<D, Kernel>::energy() const {
   double local[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    local[0] += 0.5 * ps_.m[i] * ps_.v[i].squaredNorm();
-    local[1] += ps_.m[i] * ps_.e[i];
+    const double m = ps_.m[i] * shell_measure(geometry_, ps_.x[i][0]);  // the shell's mass
+    local[0] += 0.5 * m * ps_.v[i].squaredNorm();
+    local[1] += m * ps_.e[i];
     if (const JwlEos* j = explosive(eos_[ps_.mat[i]])) {
-      local[3] += ps_.m[i] * j->e0;
-      if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) local[2] += ps_.m[i] * j->e0;
+      local[3] += m * j->e0;
+      if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) local[2] += m * j->e0;
     }
   }
   double g[4];

@@ -10,6 +10,10 @@
 // (cell size, halo range and mirror range follow it), halo, mirror ghosts, cell list, density
 // (summation) or V = m/rho (continuity), the EOS pass (p, c per particle from its material), the
 // halo/mirror refresh, then one gather pair loop for a_i, drho_i/dt and de_i/dt.
+//
+// In 1D, domain.geometry: cylindrical | spherical makes x the radius: the line mass of a particle
+// follows m r^a = const, the divergence in the continuity and energy equations gains a u/r, and
+// energy() and the transition weigh each particle by its shell (core/geometry.hpp).
 #include <mpi.h>
 
 #include <cstdint>
@@ -90,11 +94,14 @@ class ShockStage {
   double burn_fraction(std::size_t i, const JwlEos& j) const;
   void density_pass();
   void eos_pass();
-  template <bool Continuity, bool Viscous>
+  template <bool Continuity, bool Viscous, bool Curved>
   void force_pass_impl();
   void force_pass();
   DtLimits compute_dt() const;
   void reorder();
+  /// Line masses m_i = m_i^n (r_i^n / r_i)^a after a move (1D cylinder / sphere;
+  /// core/geometry.hpp).
+  void rescale_line_masses();
 
   const CaseConfig& cfg_;
   MPI_Comm comm_;
@@ -108,6 +115,7 @@ class ShockStage {
   std::vector<double> rho_cj_;  ///< CJ density per material (explosives; 0 otherwise)
   Vec<D> gravity_;
   Vec<D> det_point_;
+  Geometry geometry_ = Geometry::planar;  ///< 1D: slab, cylinder or sphere about x = 0
 
   ParticleSet<D> ps_;
   CellList<D> cells_;
@@ -115,7 +123,7 @@ class ShockStage {
   std::vector<Vec<D>> acc_;
   std::vector<double> drho_, de_, phi_max_;
   StepStart<D> start_;
-  std::vector<double> e_start_;
+  std::vector<double> e_start_, m_start_;
 
   double t_ = 0.0;
   double eval_t_ = 0.0;  ///< time of the state of the last evaluation

@@ -24,10 +24,11 @@ class TransitionWatch {
   /// The charge mass W: the explosive materials' particles (times transition.symmetry) at the
   /// start (collective).
   TransitionWatch(const CaseConfig& cfg, const ParticleSet<D>& ps, MPI_Comm comm)
-      : cfg_(cfg.transition), comm_(comm) {
+      : cfg_(cfg.transition), comm_(comm), geometry_(D == 1 ? cfg.geometry : Geometry::planar) {
     std::vector<IdValues<1>> mass;
     for (std::size_t i = 0; i < ps.n_owned; ++i)
-      if (cfg.materials[ps.mat[i]].eos == EosType::jwl) mass.push_back({ps.id[i], {ps.m[i]}});
+      if (cfg.materials[ps.mat[i]].eos == EosType::jwl)
+        mass.push_back({ps.id[i], {ps.m[i] * shell_measure(geometry_, ps.x[i][0])}});
     w_ = cfg_.symmetry * ordered_sum<1>(std::move(mass), comm)[0];
     constants_.k1 = cfg_.k1;
   }
@@ -37,7 +38,7 @@ class TransitionWatch {
   /// After a step at time t (collective): true from the step that meets the criterion on.
   bool check(double t, const ParticleSet<D>& ps) {
     if (sizing_) return true;
-    const GasState g = measure_gas<D>(ps, comm_);
+    const GasState g = measure_gas<D>(ps, comm_, geometry_);
     unsigned long long unburnt = 0;
     for (std::size_t i = 0; i < ps.n_owned; ++i)
       unburnt += ps.phase[i] == static_cast<std::uint8_t>(Phase::explosive);
@@ -80,6 +81,7 @@ class TransitionWatch {
   };
   TransitionConfig cfg_;
   MPI_Comm comm_;
+  Geometry geometry_;
   bubble::BubbleConstants constants_;
   double w_ = 0.0;
   Last last_;

@@ -342,6 +342,16 @@ uwx_bad_input(gauge_unknown_key EDIT "  interval: 0.005" "  interval: 0.005\ngau
   EXPECT "gauges[0].field")
 uwx_bad_input(transition_in_the_bubble_stage EDIT "  interval: 0.005" "  interval: 0.005\ntransition:\n  depth: 3.5"
   EXPECT "case.yaml:23: transition: the transition criterion needs stage: shock and dimension: 3")
+uwx_bad_input(geometry_needs_a_1d_shock_case EDIT "  hi: [1.0, 1.0]" "  hi: [1.0, 1.0]\n  geometry: spherical"
+  EXPECT "case.yaml:6: domain.geometry: spherical needs dimension: 1 and stage: shock")
+uwx_bad_input(geometry_unknown ARGS --set domain.geometry=conical
+  EXPECT "--set domain.geometry: expected one of planar, cylindrical, spherical, got \"conical\"")
+uwx_bad_input(h_floor_outside_the_shock_stage ARGS --set particles.h_floor=0.5
+  EXPECT "--set particles.h_floor: applies to the shock stage's variable smoothing length only")
+uwx_bad_input(decomposition_weights_unknown ARGS --set decomposition.weights=random
+  EXPECT "--set decomposition.weights: expected one of neighbours, uniform, got \"random\"")
+uwx_bad_input(momentum_reference_pressure_not_a_number ARGS --set physics.momentum_reference_pressure=abc
+  EXPECT "--set physics.momentum_reference_pressure: expected a number in Pa, got \"abc\"")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 
