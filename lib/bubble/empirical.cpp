@@ -42,6 +42,11 @@ double peak_pressure(const ShockLaw& law, double w, double r) {
   return law.k_p * std::pow(std::cbrt(w) / r, law.alpha);
 }
 
+double shock_impulse(double w, double r) {
+  const double w13 = std::cbrt(w);
+  return kColeImpulseK * w13 * std::pow(w13 / r, kColeImpulseExponent);
+}
+
 double decay_constant(const ShockLaw& law, double w, double r) {
   const double w13 = std::cbrt(w);
   return law.k_theta * w13 * std::pow(w13 / r, law.beta);

@@ -56,4 +56,26 @@ inline ShockSignal analyse_shock(const std::vector<double>& t, const std::vector
   return s;
 }
 
+/// The positive impulse: the integral of max(p - ambient, 0) over [t_from, t_to] (trapezoids;
+/// NaN samples skipped). NaN if the record ends before t_to.
+inline double positive_impulse(const std::vector<double>& t, const std::vector<double>& p,
+                               double t_from, double t_to, double ambient = 0.0) {
+  if (t.empty() || t.back() < t_to) return std::nan("");
+  double sum = 0.0;
+  std::size_t prev = t.size();
+  for (std::size_t k = 0; k < t.size() && k < p.size(); ++k) {
+    if (std::isnan(p[k])) continue;
+    if (prev != t.size() && t[k] > t_from && t[prev] < t_to) {
+      const double a = std::max(t[prev], t_from), b = std::min(t[k], t_to);
+      const auto at = [&](double tt) {  // linear between the two samples, clipped at 0
+        const double f = (tt - t[prev]) / (t[k] - t[prev]);
+        return std::max(p[prev] + f * (p[k] - p[prev]) - ambient, 0.0);
+      };
+      sum += 0.5 * (at(a) + at(b)) * (b - a);
+    }
+    prev = k;
+  }
+  return sum;
+}
+
 }  // namespace uwx

@@ -84,6 +84,12 @@ TEST(Empirical, PressureAtRmax) {
   EXPECT_DOUBLE_EQ(adiabatic_pressure(2e5, 0.1, 0.1), 2e5);
 }
 
+TEST(Empirical, ShockImpulseCole) {
+  // I = 5.76 kPa s W^(1/3) (W^(1/3)/R)^0.89: 1 kg at 1 m, and 60.2 g at 0.2 m (hand value).
+  EXPECT_NEAR(shock_impulse(1.0, 1.0), 5760.0, 1e-9);
+  EXPECT_NEAR(shock_impulse(0.0602, 0.2), 4108.2, 0.05);
+}
+
 TEST(Empirical, ShockWaveCole) {
   // W = 1 kg at 1 m: the constants themselves.
   EXPECT_NEAR(peak_pressure(kColeTnt, 1.0, 1.0), 52.16e6, 1e-6);

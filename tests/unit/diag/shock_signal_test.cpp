@@ -56,3 +56,22 @@ TEST(ShockSignal, SkipsNaNAndReportsAShortRecord) {
 }
 
 }  // namespace uwx
+
+namespace uwx {
+
+TEST(ShockSignal, PositiveImpulseOfAnExponentialShock) {
+  // Ramp 2 us to 20 MPa, then exp decay theta = 50 us; over the whole pulse to 5 theta after the
+  // peak: the ramp's Pm rise/2 plus Pm theta (1 - e^-5).
+  std::vector<double> t, p;
+  record(100e-6, 2e-6, 20e6, 50e-6, 1e5, 600e-6, 0.25e-6, t, p);
+  const double expected = 20e6 * 1e-6 + 20e6 * 50e-6 * (1.0 - std::exp(-5.0));
+  EXPECT_NEAR(positive_impulse(t, p, 90e-6, 352e-6, 1e5), expected, 1e-4 * expected);
+  // A window inside a sample interval is interpolated: the first 10 us of the decay.
+  EXPECT_NEAR(positive_impulse(t, p, 102.1e-6, 112.1e-6, 1e5),
+              20e6 * 50e-6 * (std::exp(-0.1e-6 / 50e-6) - std::exp(-10.1e-6 / 50e-6)), 2e-3);
+  // Below ambient counts as zero; a record ending before t_to gives NaN.
+  EXPECT_DOUBLE_EQ(positive_impulse(t, p, 0.0, 99e-6, 1e5), 0.0);
+  EXPECT_TRUE(std::isnan(positive_impulse(t, p, 100e-6, 700e-6, 1e5)));
+}
+
+}  // namespace uwx
