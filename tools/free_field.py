@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Free-field shock runs of uwx (inputs/shock_2d.yaml, inputs/shock_3d_sphere.yaml;
-docs/validation.md "Free field 2D" and "Spherical charge 3D"): the peak pressure Pm, arrival
+"""Free-field shock runs of uwx (inputs/shock_2d.yaml, inputs/shock_3d_sphere.yaml,
+inputs/shock_1d_spherical.yaml; docs/validation.md "Free field 2D", "Spherical charge 3D" and
+"Spherical charge, 1D spherical"): the peak pressure Pm, arrival
 time and decay constant theta (time from the peak to Pm/e, as lib/diag/shock_signal.hpp) at each
 gauge of gauges.csv, against the empirical similitude laws Pm = K (W^(1/3)/R)^a,
 theta = K_T W^(1/3) (W^(1/3)/R)^b (Cole 1948; Zamyshlyayev & Yakovlev 1967 as commonly quoted;
@@ -59,12 +60,18 @@ def load_run(run):
     cfg = yaml.safe_load(open(os.path.join(run, "config.resolved.yaml")))
     d = np.genfromtxt(os.path.join(run, "gauges.csv"), delimiter=",", names=True)
     dim = cfg["dimension"]
-    dx = cfg["particles"]["spacing"]
+    dx = float(cfg["particles"]["spacing"])
     _, items = xdmf_fields.steps(xdmf_fields.find_xmf(run)[0])[0]
-    n_expl = int(np.sum(xdmf_fields.load(items["material"]) == 0))  # material 0: tnt
+    mat = xdmf_fields.load(items["material"])
+    n_expl = int(np.sum(mat == 0))  # material 0: tnt
     n_all = len(xdmf_fields.load(items["pressure"]))
-    sym = 2 ** dim  # the charge sits in the corner of the modelled 1/2^D of the domain
-    w = sym * n_expl * RHO_TNT * dx**dim  # kg (2D: kg per metre)
+    if cfg["domain"].get("geometry") == "spherical":  # 1D shells: W = sum 4 pi r^2 rho0 dx
+        r = np.asarray(xdmf_fields.load(items["position"]))[:, 0]
+        w = float(np.sum(4 * math.pi * r[mat == 0] ** 2 * RHO_TNT * dx))
+        dim = 3  # the laws of a spherical charge
+    else:
+        sym = 2 ** dim  # the charge sits in the corner of the modelled 1/2^D of the domain
+        w = sym * n_expl * RHO_TNT * dx**dim  # kg (2D: kg per metre)
     gauges = {g["name"]: np.array(g["x"], float) for g in cfg.get("gauges", [])}
     return cfg, d, dim, dx, w, n_expl, n_all, gauges
 

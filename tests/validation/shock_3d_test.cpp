@@ -2,15 +2,14 @@
 // charge 3D"): inputs/shock_3d_sphere.yaml, the thesis's CASE 1 (60.2 g, 0.5 m cube, 30^3
 // particles, run as the octant with mirror symmetry planes: 15^3 = 3375 particles), to 150 us.
 // At the gauges on the diagonal at R = 6, 8 and 10 charge radii:
-//  - the peak pressure at 8 R0 against Cole's law Pm = 52.16 MPa (W^(1/3)/R)^1.13 for the lattice
-//    mass W of the charge: at this resolution (one TNT particle per octant, support 3h = 3 R0)
-//    the shock is smeared and the peak is 0.26 of Cole's; the resolution study in
-//    docs/validation.md shows the ratio rising with resolution. The test pins it to 0.26 +- 25 %
-//    (a shock wrong by a factor of two fails);
 //  - the decay constant theta at 8 R0 against Cole's 92.5 us W^(1/3) (W^(1/3)/R)^-0.22 within
 //    35 % (+14 % measured; -29 % to +14 % over the resolution study);
 //  - the peak falls off as R^-n between 6 and 10 R0 with 0.9 < n < 1.7 (1.32 measured; a
 //    spherical acoustic wave gives 1, Cole 1.13, a cylindrical one 0.5).
+// The peak pressure itself is not checked here: at this resolution (one TNT particle per octant,
+// support 3h = 3 R0) it is 0.26 of Cole's and converges slowly (docs/validation.md); the same
+// charge's peak and impulse are checked against Cole in 1D spherical symmetry, where the shock
+// is resolved (validation.shock_1d_spherical_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +26,7 @@
 
 namespace uwx {
 
-TEST(ShockSphere3D, PeakPressureAndDecayAgainstCole) {
+TEST(ShockSphere3D, DecayAgainstCole) {
   YamlReader r =
       YamlReader::from_file(std::string(UWX_SOURCE_DIR) + "/inputs/shock_3d_sphere.yaml");
   r.set_override("time.end=150.0e-6");
@@ -66,8 +65,6 @@ TEST(ShockSphere3D, PeakPressureAndDecayAgainstCole) {
         bubble::decay_constant(bubble::kColeTnt, w, rad[k]) * 1e6, s[k].t_arrival * 1e6);
   }
   ASSERT_EQ(gauges[1].name, "r8");
-  const double ratio = s[1].peak / bubble::peak_pressure(bubble::kColeTnt, w, rad[1]);
-  EXPECT_NEAR(ratio, 0.26, 0.25 * 0.26) << "Pm(8 R0) / Cole";
   const double theta_ratio = s[1].theta / bubble::decay_constant(bubble::kColeTnt, w, rad[1]);
   EXPECT_NEAR(theta_ratio, 1.0, 0.35) << "theta(8 R0) / Cole";
   const double n = std::log(s[0].peak / s[2].peak) / std::log(rad[2] / rad[0]);  // Pm ~ R^-n
