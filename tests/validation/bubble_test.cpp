@@ -3,6 +3,8 @@
 // in balance; with surface tension the pressure inside exceeds the outside by sigma/R (Laplace).
 // (2) Hysing et al. (2009) test case 1 at a coarse resolution (inputs/hysing_case1.yaml with
 // dx = 1/40): the centroid height at t = 3 and the largest rise velocity against the reference.
+// At rest, no particle crosses the interface: no gas particle further than R + dx from the
+// centre, no liquid particle nearer than R - dx, at any step (issue 6, item 5).
 #include "diag/bubble.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "diag/penetration.hpp"
 #include "io/case_config.hpp"
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
@@ -44,6 +47,7 @@ time: {end: 1.0}
 
 struct AtRest {
   double v_max = 0, v_end = 0, p_in = 0, p_out = 0, circularity = 0;
+  Penetration penetration;  ///< most particles on the wrong side of r = R at any step
 };
 
 AtRest run_at_rest(double sigma, double isf, long steps) {
@@ -52,6 +56,7 @@ AtRest run_at_rest(double sigma, double isf, long steps) {
   BubbleStage<2, GaussianKernel<2>> stage(cfg, MPI_COMM_WORLD);
   stage.init_particles();
   AtRest out;
+  const auto phi = [](const Vec<2>& x) { return 0.25 - (x - Vec<2>(0.5, 0.5)).norm(); };
   for (long s = 0; s < steps; ++s) {
     stage.step();
     double vm = 0;
@@ -59,6 +64,9 @@ AtRest run_at_rest(double sigma, double isf, long steps) {
       vm = std::max(vm, stage.particles().v[i].norm());
     out.v_max = std::max(out.v_max, vm);
     out.v_end = vm;
+    const Penetration pen = count_penetration(stage.particles(), phi, cfg.spacing, MPI_COMM_WORLD);
+    out.penetration.gas_in_liquid = std::max(out.penetration.gas_in_liquid, pen.gas_in_liquid);
+    out.penetration.liquid_in_gas = std::max(out.penetration.liquid_in_gas, pen.liquid_in_gas);
   }
   stage.evaluate();
   const auto& ps = stage.particles();
@@ -74,9 +82,11 @@ AtRest run_at_rest(double sigma, double isf, long steps) {
   out.circularity = measure_bubble(ps, GaussianKernel<2>(0.05), 0.0125, MPI_COMM_WORLD).circularity;
   std::printf(
       "bubble at rest, sigma = %g, interface force %g: %ld steps, t = %.3f: |v|max = %.3g "
-      "(at the end %.3g), p_in - p_out = %.4g (Laplace sigma/R = %.4g), circularity %.4f\n",
+      "(at the end %.3g), p_in - p_out = %.4g (Laplace sigma/R = %.4g), circularity %.4f; "
+      "gas beyond R + dx %llu, liquid within R - dx %llu\n",
       sigma, isf, stage.steps(), stage.time(), out.v_max, out.v_end, out.p_in - out.p_out,
-      sigma / 0.25, out.circularity);
+      sigma / 0.25, out.circularity, static_cast<unsigned long long>(out.penetration.gas_in_liquid),
+      static_cast<unsigned long long>(out.penetration.liquid_in_gas));
   return out;
 }
 
@@ -91,6 +101,7 @@ TEST(Bubble, AtRestStaysAtRest) {
   const AtRest r = run_at_rest(0.0, 0.0, 1500);
   EXPECT_LT(r.v_max, 2e-3);  // the Hysing case's rise velocity is 0.24
   EXPECT_GT(r.circularity, 0.99);
+  EXPECT_EQ(r.penetration.total(), 0u);
 }
 
 TEST(Bubble, AtRestWithTheInterfaceForceSettles) {
@@ -98,6 +109,7 @@ TEST(Bubble, AtRestWithTheInterfaceForceSettles) {
   EXPECT_LT(r.v_max, 0.15);
   EXPECT_LT(r.v_end, 0.02);
   EXPECT_GT(r.circularity, 0.99);
+  EXPECT_EQ(r.penetration.total(), 0u);
 }
 
 // The pressure jump that surface tension adds to that of the interface force alone.
@@ -107,6 +119,7 @@ TEST(Bubble, AtRestWithSurfaceTensionHasTheLaplaceJump) {
   EXPECT_LT(r.v_end, 0.02);
   EXPECT_NEAR((r.p_in - r.p_out) - (r0.p_in - r0.p_out), 24.5 / 0.25, 0.1 * 24.5 / 0.25);
   EXPECT_GT(r.circularity, 0.99);
+  EXPECT_EQ(r.penetration.total(), 0u);
 }
 
 }  // namespace uwx
