@@ -117,11 +117,12 @@ const FlatResult& flat_run() {
 
 }  // namespace
 
-// Measured (dx = 2.5 mm, 3,800 steps): spread 0.0025 dx (the seed's 0.0016 dx at t = 0),
-// |mean - y0| 0.004 dx; |v|max water 0.023 m/s (3 % of sqrt(g H_w); the interface force opens
-// its gap of a few % of dx), gas 0.54 m/s in the first steps (the same kick on the light gas
-// row: Mach 0.004), 0.04 m/s after the first crossing. With the gas's background pressure 0
-// (water 1000 Pa): spread 0.79 dx, mean shift 0.33 dx, water 0.18 m/s, gas 0.67-1.3 m/s.
+// Measured (dx = 2.5 mm, 3,774 steps): spread 0.0030 dx (the seed's 0.0016 dx at t = 0),
+// |mean - y0| 0.0042 dx; |v|max water 0.023 m/s (3 % of sqrt(g H_w); the interface force widens
+// the gap between the rows by 3 % of dx), gas 0.54 m/s in the first steps (the same kick on the
+// light gas row: Mach 0.004), 0.042 m/s after the first crossing. With the gas's background
+// pressure 0 (water 1000 Pa): spread 0.98 dx, mean shift 0.35 dx, water 0.17 m/s, gas 3.4 m/s
+// (1.2 after the first crossing). Without the interface force it passes (docs/validation.md).
 TEST(FlatInterface, StaysFlatAndAtRest) {
   const FlatResult& r = flat_run();
   EXPECT_EQ(r.missing, 0);
