@@ -2,10 +2,13 @@
 // spherical; docs/validation.md "Spherical charge, 1D spherical"; issues 4 and 5).
 //  - Peak pressure at 8, 10 and 12 charge radii against Cole's law Pm = 52.16 MPa
 //    (W^(1/3)/R)^1.13 for the lattice mass W of the charge, within 12 %: the resolution study
-//    (docs/validation.md) gives -1, -6, -9 % at this dx = 0.5 mm and +5, +1, -3 % at 0.125 mm,
-//    and Cole's fit itself is quoted to a few per cent (Cole 1948 §7); a shock wrong by a factor
+//    (docs/validation.md) gives +1.7, -3.6, -7.6 % at this dx = 0.5 mm and +9.8, +4.9, +1.5 % at
+//    0.125 mm, and Cole's fit itself is quoted to a few per cent; a shock wrong by a factor
 //    of two fails. The decay constant theta at 10 R0 within 25 % of Cole's
-//    92.5 us W^(1/3) (W^(1/3)/R)^-0.22.
+//    92.5 us W^(1/3) (W^(1/3)/R)^-0.22: -21 % here and -20 % at every dx of the study (a
+//    systematic difference of the peak-to-Pm/e time, documented, not a resolution error); the
+//    impulse to 5 theta within 6 % of Cole's 5.76 kPa s W^(1/3) (W^(1/3)/R)^0.89 (-2.8 % here,
+//    -1.4 % at 0.125 mm).
 //  - Energy: the shells' kinetic + internal + unreleased chemical energy is conserved to 1e-3 of
 //    the charge's chemical energy (the conservative curved form of shock_stage.cpp).
 //  - The transition criterion of the thesis (§2.6, the K1 law to 0.5 %) fires on CASE 1 once the
