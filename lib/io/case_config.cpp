@@ -435,6 +435,55 @@ void read_gauges(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   }
 }
 
+/// charge: {mass, depth, centre, gas, shock_spacing, tolerance, k1, rmax, atmospheric_pressure,
+/// gravity} (optional; a bubble-stage case in 2D or 3D). The water density is the first liquid's.
+void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  if (!r.has(root, "charge")) return;
+  const YAML::Node& croot = root;
+  if (c.stage != StageKind::bubble || c.dimension < 2)
+    r.fail(croot["charge"], "charge",
+           "a charge needs a bubble-stage case in 2D or 3D (its shock stage runs on its own, in 1D "
+           "spherical symmetry, before the bubble stage)");
+  YAML::Node q = r.get_map(root, "", "charge", true);
+  const YAML::Node& cq = q;
+  ChargeConfig& ch = c.charge;
+  ch.enabled = true;
+  ch.line = croot["charge"].Mark().line + 1;
+  ch.mass = r.get_number(q, "charge", "mass", positive("kg"));
+  ch.centre = r.get_vector(q, "charge", "centre", c.dimension, any_number("m"));
+  for (int d = 0; d < c.dimension; ++d)
+    if (ch.centre[d] < c.lo[d] || ch.centre[d] > c.hi[d])
+      r.fail(cq["centre"], "charge.centre",
+             std::string("is outside the domain along ") + kAxes[d] + " (domain is [" +
+                 fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
+  ch.gas = r.get_string(q, "charge", "gas");
+  for (std::size_t k = 0; k < c.materials.size(); ++k)
+    if (c.materials[k].name == ch.gas) ch.gas_index = static_cast<int>(k);
+  if (ch.gas_index < 0) r.fail(cq["gas"], "charge.gas", "no material named \"" + ch.gas + "\"");
+  if (c.materials[ch.gas_index].phase != MaterialPhase::gas)
+    r.fail(cq["gas"], "charge.gas", "material \"" + ch.gas + "\" is not phase: gas");
+  if (r.has(q, "shock_spacing"))  // written to the resolved case only when given
+    ch.shock_spacing = r.get_number(q, "charge", "shock_spacing", positive("m"));
+  TransitionConfig& tc = ch.transition;
+  tc.enabled = true;
+  tc.depth = r.get_number(q, "charge", "depth", non_negative("m"));
+  tc.tolerance = r.get_number(q, "charge", "tolerance",
+                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
+  tc.k1 = r.get_number(q, "charge", "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
+  const std::string rm =
+      r.get_choice(q, "charge", "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
+  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
+  tc.atmospheric_pressure =
+      r.get_number(q, "charge", "atmospheric_pressure", non_negative("Pa"), 101325.0);
+  tc.gravity = r.get_number(q, "charge", "gravity", non_negative("m/s^2"), 9.81);
+  tc.water_density = 1000.0;
+  for (const MaterialConfig& m : c.materials)
+    if (m.phase == MaterialPhase::liquid) {
+      tc.water_density = m.density;
+      break;
+    }
+}
+
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node k = r.get_map(root, "", "checkpoint", true);
   read_checkpoint_every(r, k, c);
@@ -554,6 +603,7 @@ CaseConfig read_case(YamlReader& r) {
   read_output(r, root, c);
   read_gauges(r, root, c);
   read_transition(r, root, c);
+  read_charge(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();
   c.resolved_yaml = YAML::Dump(r.root());

@@ -76,6 +76,20 @@ struct TransitionConfig {
   double gravity = 9.81;                   ///< [m/s^2] for P_ref = P_atm + rho g D
 };
 
+/// The explosion that makes the bubble (lib/stage/charge_cases.hpp; issue 7): a bubble-stage case
+/// with a `charge:` section first runs the charge's shock stage in 1D spherical symmetry until the
+/// transition fires, then fills a sphere of the gas material, of the sized radius, at `centre`.
+struct ChargeConfig {
+  bool enabled = false;
+  double mass = 0.0;                      ///< TNT [kg]
+  std::array<double, 3> centre{0, 0, 0};  ///< bubble centre in the bubble-stage domain [m]
+  std::string gas;                        ///< the gas material the bubble is filled with
+  int gas_index = -1;
+  double shock_spacing = 0.0;   ///< shells of the shock stage [m]; 0: charge radius / 40
+  TransitionConfig transition;  ///< depth, tolerance, k1, rmax, water, p_atm, g
+  int line = 0;                 ///< of the charge: key, for messages
+};
+
 struct CaseConfig {
   std::string source;  ///< case file path
   std::string name;
@@ -130,6 +144,7 @@ struct CaseConfig {
   bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
   std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   TransitionConfig transition;
+  ChargeConfig charge;  ///< bubble stage: the charge whose shock stage sizes the bubble
   bool bubble = false;  ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
   double progress_seconds = 3.0;
 

@@ -14,12 +14,15 @@
 #include "diag/bubble.hpp"
 #include "diag/dam_front.hpp"
 #include "io/checkpoint.hpp"
+#include "io/config_error.hpp"
 #include "io/csv.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/log.hpp"
 #include "io/xdmf.hpp"
+#include "io/yaml_reader.hpp"
 #include "kernel/kernel.hpp"
 #include "stage/bubble_stage.hpp"
+#include "stage/charge_cases.hpp"
 #include "stage/shock_stage.hpp"
 #include "stage/stop_signal.hpp"
 #include "stage/transition_watch.hpp"
@@ -352,10 +355,10 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       const double rate = (stage.steps() - last_steps) * static_cast<double>(n) / wall;
       const double sim_rate = (stage.time() - last_t) / wall;
       log_line(comm,
-               strfmt("step %7ld  t = %.6e s  dt = %.3e s (%s)  N = %llu  %.3e particle-steps/s"
+               strfmt("%s step %7ld  t = %.6e s  dt = %.3e s (%s)  N = %llu  %.3e particle-steps/s"
                       "  ETA %s",
-                      stage.steps(), stage.time(), dt, limiting(stage.last_dt_limits()),
-                      static_cast<unsigned long long>(n), rate,
+                      kShock<Stage> ? "[shock] " : "[bubble]", stage.steps(), stage.time(), dt,
+                      limiting(stage.last_dt_limits()), static_cast<unsigned long long>(n), rate,
                       format_duration((cfg.t_end - stage.time()) / sim_rate).c_str()));
       last_progress = Clock::now();
       last_steps = stage.steps();
@@ -364,7 +367,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   }
   if (!stopped) {
     if (sched.last_out_t < stage.time()) write_output();
-    write_ckpt();  // the end state, to continue the run with a later time.end
+    if (opt.final_checkpoint) write_ckpt();  // the end state, to continue with a later time.end
   }
 
   RunSummary s;
@@ -385,6 +388,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   s.xmf_path = series.path();
   s.checkpoint = checkpoint;
   s.stopped_by_signal = stopped;
+  if (watch && watch->sizing()) s.transition = watch->sizing();
   unsigned long long counts[3] = {stage.counters().wall_putbacks, stage.counters().migrated, 0};
   unsigned long long totals[3] = {0, 0, 0};
   MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
@@ -420,9 +424,7 @@ RunSummary run_dim(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) 
   });
 }
 
-}  // namespace
-
-RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
+RunSummary run_one(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   switch (cfg.dimension) {
     case 1:
       return run_dim<1>(cfg, opt, comm);
@@ -431,6 +433,53 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm)
     default:
       return run_dim<2>(cfg, opt, comm);
   }
+}
+
+/// An explosion run: the charge's shock stage (1D spherical) until the transition, then the
+/// bubble stage from the sized bubble, both in the output folder.
+RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
+  if (!opt.restart_file.empty())
+    throw ConfigError(
+        "--restart: a case with a charge: section cannot be restarted yet (run its "
+        "bubble stage again from the start)");
+  const fs::path out(opt.out_dir);
+  const std::string shock_name = cfg.name + "_shock.yaml";
+  const std::string yaml = shock_case_yaml(cfg);
+  write_text_file(out / shock_name, yaml, comm);
+  YamlReader reader = YamlReader::from_string(yaml, (out / shock_name).string());
+  const CaseConfig shock = read_case(reader);
+  log_line(comm, strfmt("uwx: stage 1 of 2: the shock stage of %.6g kg of TNT (radius %.4g m) at "
+                        "%g m depth, 1D spherical (%s), until the transition",
+                        cfg.charge.mass, charge_radius(cfg.charge.mass),
+                        cfg.charge.transition.depth, (out / shock_name).string().c_str()));
+  RunOptions shock_opt = opt;
+  shock_opt.final_checkpoint = false;
+  const RunSummary first = run_one(shock, shock_opt, comm);
+  if (first.stopped_by_signal) return first;
+  if (!first.transition)
+    throw std::runtime_error(strfmt(
+        "the shock stage of the charge reached t = %.6g s without the transition (the products' "
+        "pressure never came within %g of the K1 law; see %s)",
+        first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string().c_str()));
+  const bubble::BubbleSizing& b = *first.transition;
+  const CaseConfig bubble_case = bubble_case_with(cfg, b);
+  const double to_rmax = b.choice == bubble::RmaxChoice::rayleigh_plesset ? b.half_period_rp
+                         : b.choice == bubble::RmaxChoice::empirical
+                             ? b.half_period_empirical
+                             : 0.5 * (b.half_period_rp + b.half_period_empirical);
+  log_line(comm, strfmt("uwx: stage 2 of 2: the bubble stage, because the transition fired at "
+                        "t* = %.4g s: a bubble of Rmax = %.4g m at rest, gas at P(Rmax) = %.5g Pa; "
+                        "its t = 0 is t* + %.4g s after the detonation (the time to Rmax)",
+                        b.state.t, b.r_max_used, b.p_at_r_max, to_rmax));
+  RunSummary second = run_one(bubble_case, opt, comm);
+  second.transition = first.transition;
+  return second;
+}
+
+}  // namespace
+
+RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
+  return cfg.charge.enabled ? run_explosion(cfg, opt, comm) : run_one(cfg, opt, comm);
 }
 
 }  // namespace uwx

@@ -5,8 +5,10 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "bubble/transition.hpp"
 #include "io/case_config.hpp"
 
 namespace uwx {
@@ -20,6 +22,9 @@ struct RunOptions {
   /// On a restart: the text written to <out_dir>/config.resolved.yaml once the checkpoint has been
   /// read (a bad checkpoint changes nothing); empty: the file is left alone.
   std::string resolved_config_text;
+  /// Write a checkpoint of the end state (off for the shock stage of an explosion run, whose
+  /// bubble stage writes the checkpoints of the run).
+  bool final_checkpoint = true;
 };
 
 struct RunSummary {
@@ -35,10 +40,14 @@ struct RunSummary {
   std::string xmf_path;
   std::string checkpoint;          ///< the last checkpoint written (or restarted from)
   bool stopped_by_signal = false;  ///< SIGTERM/SIGUSR1: checkpointed and stopped before the end
+  /// The transition, if it fired (shock stage with transition:, or an explosion run).
+  std::optional<bubble::BubbleSizing> transition;
 };
 
-/// Run the case. Throws ConfigError (a CheckpointError) for a restart checkpoint that cannot be
-/// read, StateError for a bad state, std::runtime_error for output failures; all collective.
+/// Run the case; a bubble-stage case with a charge: section runs the charge's shock stage first
+/// (stage/charge_cases.hpp), in the same output folder. Throws ConfigError (a CheckpointError) for
+/// a restart checkpoint that cannot be read, StateError for a bad state, std::runtime_error for
+/// output failures; all collective.
 RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm);
 
 }  // namespace uwx

@@ -352,6 +352,14 @@ uwx_bad_input(decomposition_weights_unknown ARGS --set decomposition.weights=ran
   EXPECT "--set decomposition.weights: expected one of neighbours, uniform, got \"random\"")
 uwx_bad_input(momentum_reference_pressure_not_a_number ARGS --set physics.momentum_reference_pressure=abc
   EXPECT "--set physics.momentum_reference_pressure: expected a number in Pa, got \"abc\"")
+uwx_bad_input(charge_gas_unknown EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: air"
+  EXPECT "case.yaml:26: charge.gas: no material named \"air\"")
+uwx_bad_input(charge_gas_not_a_gas EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: water"
+  EXPECT "case.yaml:26: charge.gas: material \"water\" is not phase: gas")
+uwx_bad_input(charge_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 1.5]\n  gas: water"
+  EXPECT "case.yaml:25: charge.centre: is outside the domain along y")
+uwx_bad_input(charge_without_mass EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: water"
+  EXPECT "case.yaml:23: charge.mass: missing required key")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 

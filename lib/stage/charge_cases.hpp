@@ -1,0 +1,29 @@
+#pragma once
+// The two cases of an explosion run (issue 7; docs/architecture.md "Explosion pipeline"): a
+// bubble-stage case with a `charge:` section first runs the charge's shock stage, a 1D
+// spherical case built here (the free-field shock of a sphere is spherically symmetric and is
+// resolved there at a fraction of a millimetre, docs/validation.md), until the transition fires;
+// the bubble stage then starts from the sized bubble: a gas sphere of radius Rmax at the charge
+// centre, the gas at P(Rmax) (thesis eq. 2.43), at rest.
+#include <string>
+
+#include "bubble/transition.hpp"
+#include "io/case_config.hpp"
+
+namespace uwx {
+
+/// Radius of a TNT sphere of `mass` kg at 1630 kg/m^3 [m].
+double charge_radius(double mass);
+
+/// The YAML text of the charge's shock-stage case: TNT (JWL) to the charge radius in
+/// Mie-Grueneisen water out to 100 charge radii, 1D spherical, programmed burn from the centre,
+/// the transition criterion of `charge:`; named <case>_shock. Read it with read_case.
+std::string shock_case_yaml(const CaseConfig& bubble_case);
+
+/// `bubble_case` with the bubble of `sizing`: a sphere (2D: circle) of the charge's gas
+/// material, radius sizing.r_max_used, at charge.centre, the gas law's pressure P(Rmax) at the
+/// gas density, the liquid around it in the field of a bubble at rest. Throws ConfigError when
+/// the bubble does not fit in the domain.
+CaseConfig bubble_case_with(const CaseConfig& bubble_case, const bubble::BubbleSizing& sizing);
+
+}  // namespace uwx

@@ -1,0 +1,112 @@
+// The two cases of an explosion run (stage/charge_cases.hpp): the charge's 1D spherical shock
+// case reads back as a valid case with the charge's lattice mass and transition settings; the
+// bubble case gains the gas sphere of the sized radius at the charge centre, with the gas at
+// P(Rmax); a bubble that does not fit is refused, except across a symmetry plane.
+#include "stage/charge_cases.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/config_error.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace uwx {
+
+namespace {
+
+CaseConfig bubble_case(std::array<double, 3> centre) {
+  CaseConfig c;
+  c.source = "case.yaml";
+  c.name = "tnt";
+  c.dimension = 3;
+  c.lo = {0, 0, 0};
+  c.hi = {3, 7, 3};
+  MaterialConfig water, gas;
+  water.name = "water";
+  gas.name = "gas";
+  gas.phase = MaterialPhase::gas;
+  gas.density = 1.0;
+  c.materials = {water, gas};
+  FillConfig f;
+  f.material = "water";
+  f.hi = c.hi;
+  c.fill = {f};
+  c.charge.enabled = true;
+  c.charge.mass = 0.055;
+  c.charge.centre = centre;
+  c.charge.gas = "gas";
+  c.charge.gas_index = 1;
+  c.charge.line = 12;
+  c.charge.transition.enabled = true;
+  c.charge.transition.depth = 3.5;
+  c.charge.transition.rmax = 2;
+  return c;
+}
+
+}  // namespace
+
+TEST(ChargeCases, ChargeRadius) {
+  // 4/3 pi R^3 1630 = W.
+  const double r = charge_radius(0.0602);
+  EXPECT_NEAR(4.0 / 3.0 * std::numbers::pi * r * r * r * 1630.0, 0.0602, 1e-15);
+  EXPECT_NEAR(r, 0.0206589, 1e-7);
+}
+
+TEST(ChargeCases, ShockCaseIsASphericalCaseOfTheCharge) {
+  const CaseConfig c = bubble_case({1.5, 3.5, 1.5});
+  YamlReader r = YamlReader::from_string(shock_case_yaml(c), "tnt_shock.yaml");
+  const CaseConfig s = read_case(r);
+  EXPECT_EQ(s.name, "tnt_shock");
+  EXPECT_EQ(s.dimension, 1);
+  EXPECT_EQ(s.stage, StageKind::shock);
+  EXPECT_EQ(s.geometry, Geometry::spherical);
+  const double rc = charge_radius(0.055);
+  EXPECT_NEAR(s.hi[0], 100 * rc, 1e-12);
+  // 40 shells in the charge: dx = rc/40, the edge between two shells.
+  EXPECT_NEAR(s.spacing, rc / 40, 1e-15);
+  ASSERT_EQ(s.fill.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.fill[0].hi[0], rc);
+  EXPECT_TRUE(s.transition.enabled);
+  EXPECT_EQ(s.transition.depth, 3.5);
+  EXPECT_EQ(s.transition.rmax, 2);
+  EXPECT_EQ(s.transition.symmetry, 1.0);
+  // The lattice mass of the 40 shells: sum 4 pi r_i^2 rho0 dx = W (1 - 1/(4 N^2)).
+  double w = 0;
+  for (int i = 0; i < 40; ++i) w += 4 * std::numbers::pi * std::pow((i + 0.5) * s.spacing, 2);
+  EXPECT_NEAR(w * 1630 * s.spacing / 0.055, 1.0 - 1.0 / (4 * 40 * 40), 1e-12);
+}
+
+TEST(ChargeCases, BubbleCaseGainsTheSizedBubble) {
+  const CaseConfig c = bubble_case({1.5, 3.5, 1.5});
+  bubble::BubbleSizing s;
+  s.r_max_used = 0.56;
+  s.p_at_r_max = 5300.0;
+  const CaseConfig b = bubble_case_with(c, s);
+  ASSERT_EQ(b.fill.size(), 2u);
+  EXPECT_EQ(b.fill[1].shape, FillShape::sphere);
+  EXPECT_EQ(b.fill[1].material_index, 1);
+  EXPECT_EQ(b.fill[1].radius, 0.56);
+  EXPECT_EQ(b.fill[1].centre, c.charge.centre);
+  EXPECT_EQ(b.materials[1].background_pressure, 5300.0);
+  EXPECT_EQ(c.fill.size(), 1u);  // the case itself is unchanged
+}
+
+TEST(ChargeCases, ABubbleThatDoesNotFitIsRefused) {
+  bubble::BubbleSizing s;
+  s.r_max_used = 0.56;
+  try {
+    bubble_case_with(bubble_case({0.5, 3.5, 1.5}), s);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("case.yaml:12: charge: the sized bubble"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("along x"), std::string::npos) << e.what();
+  }
+  // Centred on a face (a symmetry plane): a half or an octant of the bubble is modelled.
+  EXPECT_NO_THROW(bubble_case_with(bubble_case({0.0, 3.5, 0.0}), s));
+}
+
+}  // namespace uwx
