@@ -166,6 +166,8 @@ class CellList {
 
   /// Point indices in cell order (the traversal order with the best locality).
   const std::vector<std::uint32_t>& sorted() const { return sorted_; }
+  /// The position of sorted()[k] as binned by the last build.
+  const Vec<D>& sorted_position(std::size_t k) const { return xs_[k]; }
   std::size_t num_cells() const { return start_.size() - 1; }
   const std::array<long, 3>& dims() const { return dims_; }
 

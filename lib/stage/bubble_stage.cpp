@@ -381,6 +381,32 @@ double BubbleStage<D, Kernel>::step() {
   return dt;
 }
 
+template <int D, class Kernel>
+ExtraFields BubbleStage<D, Kernel>::output_fields() const {
+  ExtraFields f;
+  if (!cfg_.has_gas()) return f;
+  // The positions the cell list binned at the last evaluation, for owned and ghost particles
+  // alike: the same neighbours and bits on any number of ranks.
+  const std::size_t n = ps_.n_owned;
+  const auto gas = static_cast<std::uint8_t>(Phase::gas);
+  std::vector<double> frac(n, 0.0);
+  const std::vector<std::uint32_t>& order = cells_.sorted();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t i = order[k];
+    if (i >= n) continue;
+    double all = 0.0, in_gas = 0.0;
+    cells_.for_each_neighbour(cells_.sorted_position(k), kernel_.radius2,
+                              [&](std::uint32_t j, const Vec<D>&, double r2) {
+                                const double w = ps_.vol[j] * kernel_.w_r2(r2);
+                                all += w;
+                                if (ps_.phase[j] == gas) in_gas += w;
+                              });
+    frac[i] = all > 0.0 ? in_gas / all : 0.0;
+  }
+  f.emplace_back("gas_fraction", std::move(frac));
+  return f;
+}
+
 template class BubbleStage<1, GaussianKernel<1>>;
 template class BubbleStage<1, WendlandC2Kernel<1>>;
 template class BubbleStage<1, CubicSplineKernel<1>>;

@@ -13,6 +13,7 @@
 #include "diag/gauges.hpp"
 #include "eos/tait.hpp"
 #include "io/case_config.hpp"
+#include "io/hdf5_writer.hpp"
 #include "nbr/cell_list.hpp"
 #include "stage/stage_common.hpp"
 #include "time/dt_control.hpp"
@@ -50,6 +51,10 @@ class BubbleStage {
   /// Pressure at the gauges from the last evaluation (collective; the same on every rank), and
   /// the time of that state: the corrector's evaluation at t - dt/2 after a step.
   GaugeReading read_pressure(const std::vector<GaugePoint>& gauges) const;
+  /// Output fields besides those every stage writes: two-phase cases the smoothed gas fraction
+  /// C_i = sum_gas V_j W_ij / sum_j V_j W_ij of the last evaluation's state (a contour C = 0.5
+  /// in ParaView is the bubble surface; docs/paraview.md).
+  ExtraFields output_fields() const;
 
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }

@@ -247,7 +247,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     const std::string h5 =
         (out / strfmt("%s_%06ld.h5", cfg.name.c_str(), sched.out_index++)).string();
     ExtraFields extra;
-    if constexpr (kShock<Stage>) extra = stage.output_fields();
+    extra = stage.output_fields();
     const H5Output content =
         write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm, extra);
     series.add_step(stage.time(), h5, content);
