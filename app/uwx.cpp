@@ -127,6 +127,11 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
                             m.name.c_str(), m.density, m.mie_gruneisen.C, m.mie_gruneisen.S1,
                             m.mie_gruneisen.S2, m.mie_gruneisen.S3, m.mie_gruneisen.gamma0,
                             m.mie_gruneisen.a));
+    else if (m.eos == EosType::polytropic)
+      log_line(comm, strfmt("  material %s: polytropic gas, rho0 = %g kg/m^3, p(rho0) = %.6g Pa, "
+                            "exponent %g, c(rho0) = %g m/s, eta = %g Pa s",
+                            m.name.c_str(), m.density, m.polytropic.p_ref, m.polytropic.kappa,
+                            m.sound_speed, m.dynamic_viscosity));
     else if (m.eos == EosType::polynomial)
       log_line(comm, strfmt("  material %s: polynomial, rho0 = %g kg/m^3, A1 = %g Pa, A2 = %g Pa, "
                             "A3 = %g Pa, B0 = %g, B1 = %g",

@@ -2,16 +2,16 @@
 // Materials as data (DESIGN.md §3): a stage holds one Eos per material index and resolves it per
 // particle in an EOS pass before the pair loop (std::visit on a small variant, no virtual call);
 // the pair loop then only reads p and c.
-#include <type_traits>
 #include <variant>
 
 #include "eos/jwl.hpp"
 #include "eos/mie_gruneisen.hpp"
+#include "eos/polytropic_gas.hpp"
 #include "eos/tait.hpp"
 
 namespace uwx {
 
-using Eos = std::variant<TaitEos, JwlEos, MieGruneisenEos, PolynomialWaterEos>;
+using Eos = std::variant<TaitEos, JwlEos, MieGruneisenEos, PolynomialWaterEos, PolytropicGasEos>;
 
 struct EosState {
   double p = 0.0;  ///< pressure [Pa]
@@ -19,11 +19,11 @@ struct EosState {
 };
 
 /// Pressure and sound speed at density rho [kg/m^3] and specific internal energy e [J/kg]
-/// (the Tait form ignores e).
+/// (the barotropic Tait and polytropic forms ignore e).
 inline EosState evaluate_eos(const Eos& eos, double rho, double e) {
   return std::visit(
       [&](const auto& m) -> EosState {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, TaitEos>)
+        if constexpr (requires { m.pressure(rho); })
           return {m.pressure(rho), m.sound_speed(rho)};
         else
           return {m.pressure(rho, e), m.sound_speed(rho, e)};

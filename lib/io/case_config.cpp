@@ -76,9 +76,9 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                    : MaterialPhase::liquid;
     const bool gas = mc.phase == MaterialPhase::gas;
     mc.density = r.get_number(m, path, "density", positive("kg/m^3"));
-    const std::string eos =
-        r.get_choice(m, path, "eos", {"tait", "jwl", "mie_gruneisen", "polynomial"}, "tait");
-    if (eos != "tait" && c.stage != StageKind::shock)
+    const std::string eos = r.get_choice(
+        m, path, "eos", {"tait", "polytropic", "jwl", "mie_gruneisen", "polynomial"}, "tait");
+    if (eos != "tait" && eos != "polytropic" && c.stage != StageKind::shock)
       r.fail(static_cast<const YAML::Node&>(m)["eos"], path + ".eos",
              "eos: " + eos + " is a shock-stage equation of state (set stage: shock)");
     if (eos == "tait") {
@@ -97,6 +97,16 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
         mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
       }
       mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
+      mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+    } else if (eos == "polytropic") {  // p = pressure (rho/rho0)^exponent (thesis eq. 2.43)
+      mc.eos = EosType::polytropic;
+      PolytropicGasEos& g = mc.polytropic;
+      g.rho0 = mc.density;
+      g.p_ref = r.get_number(m, path, "pressure", positive("Pa"));
+      g.kappa = r.get_number(m, path, "exponent",
+                             {0.0, 20.0, true, false, "a number in (0, 20]", ""}, g.kappa);
+      mc.gamma = g.kappa;
+      mc.sound_speed = g.sound_speed(g.rho0);
       mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
     } else if (eos == "jwl") {  // defaults: TNT (docs/input.md)
       mc.eos = EosType::jwl;
@@ -163,6 +173,11 @@ void read_round_fill(YamlReader& r, YAML::Node& f, const std::string& path,
   if (r.has(f, "initial_pressure"))
     r.fail(static_cast<const YAML::Node&>(f)["initial_pressure"], path + ".initial_pressure",
            "not for a " + shape + ": it takes the pressure of the block around its centre");
+  fc.rayleigh_pressure =
+      r.get_choice(f, path, "liquid_pressure", {"uniform", "rayleigh"}, "uniform") == "rayleigh";
+  if (fc.rayleigh_pressure && D != 3)
+    r.fail(static_cast<const YAML::Node&>(f)["liquid_pressure"], path + ".liquid_pressure",
+           "rayleigh is the field of a sphere (dimension 3)");
   c.fill.push_back(fc);
 }
 

@@ -7,6 +7,7 @@
 
 #include "eos/jwl.hpp"
 #include "eos/mie_gruneisen.hpp"
+#include "eos/polytropic_gas.hpp"
 #include "kernel/kernel.hpp"
 
 namespace uwx {
@@ -23,7 +24,7 @@ enum class DensityModel { summation, continuity };
 enum class ViscosityModel { none, hu_adams, monaghan };
 enum class InitialPressure { zero, hydrostatic };
 enum class StageKind { bubble, shock };
-enum class EosType { tait, jwl, mie_gruneisen, polynomial };
+enum class EosType { tait, jwl, mie_gruneisen, polynomial, polytropic };
 enum class DetonationMode { programmed, instantaneous };
 enum class OrbWeights { neighbours, uniform };
 enum class MaterialPhase { liquid, gas };
@@ -33,7 +34,7 @@ struct MaterialConfig {
   std::string name;
   MaterialPhase phase = MaterialPhase::liquid;
   double density = 1000.0;           ///< reference density rho0 [kg/m^3]
-  double sound_speed = 0.0;          ///< artificial sound speed c0 of the Tait EOS [m/s]
+  double sound_speed = 0.0;          ///< Tait c0 [m/s]; polytropic: sqrt(kappa P_ref / rho0)
   double gamma = 7.0;                ///< Tait exponent (gas default 1.4)
   double background_pressure = 0.0;  ///< constant added to the Tait pressure [Pa]
   double dynamic_viscosity = 0.0;    ///< eta [Pa s]
@@ -41,6 +42,7 @@ struct MaterialConfig {
   JwlEos jwl;                     ///< eos: jwl (rho0 = density); an explosive of the shock stage
   MieGruneisenEos mie_gruneisen;  ///< eos: mie_gruneisen (rho0 = density)
   PolynomialWaterEos polynomial;  ///< eos: polynomial (rho0 = density)
+  PolytropicGasEos polytropic;    ///< eos: polytropic (rho0 = density)
 };
 
 struct FillConfig {
@@ -52,6 +54,8 @@ struct FillConfig {
   std::array<double, 3> centre{0, 0, 0};
   double radius = 0.0;
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
+  /// sphere: the liquid around it starts in the pressure field of a bubble at rest (Rayleigh)
+  bool rayleigh_pressure = false;
   int line = 0;  ///< line in the case file, for messages
 };
 

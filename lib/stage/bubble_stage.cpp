@@ -7,6 +7,7 @@
 
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
+#include "kernel/lattice_sum.hpp"
 #include "phys/continuity.hpp"
 #include "phys/interface.hpp"
 #include "phys/momentum.hpp"
@@ -33,7 +34,10 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
       multiphase_(cfg.multiphase()),
       sigma_(cfg.surface_tension) {
   for (const auto& m : cfg.materials) {
-    eos_.push_back(TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure});
+    if (m.eos == EosType::polytropic)
+      eos_.emplace_back(m.polytropic);
+    else
+      eos_.emplace_back(TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure});
     eta_.push_back(m.dynamic_viscosity);
   }
 }
@@ -43,16 +47,20 @@ void BubbleStage<D, Kernel>::init_particles() {
   const double dx = cfg_.spacing;
   double cell_volume = 1.0;
   for (int d = 0; d < D; ++d) cell_volume *= dx;
+  // Summation density: the volume 1/sigma of a lattice particle, so that the first density pass
+  // returns the EOS density of the initial pressure (kernel/lattice_sum.hpp).
+  if (cfg_.density == DensityModel::summation)
+    cell_volume = 1.0 / lattice_number_density<D>(kernel_, dx);
   std::uint64_t next_id = 0;
   // Per particle: the fill block it was made by, and the block's highest corner against gravity.
   std::vector<std::size_t> block;
   std::vector<Vec<D>> tops(cfg_.fill.size(), Vec<D>::Zero());
   const auto set_state = [&](std::size_t i, int mat, double p_h) {
-    const TaitEos& eos = eos_[mat];
-    ps_.rho[i] = eos.density(p_h + eos.pb);
+    const BubbleEos& eos = eos_[mat];
+    ps_.p[i] = p_h + reference_state_pressure(eos);
+    ps_.rho[i] = density_at(eos, ps_.p[i]);
     ps_.m[i] = ps_.rho[i] * cell_volume;
-    ps_.p[i] = p_h + eos.pb;
-    ps_.c[i] = eos.sound_speed(ps_.rho[i]);
+    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
     ps_.phase[i] = static_cast<std::uint8_t>(
         cfg_.materials[mat].phase == MaterialPhase::gas ? Phase::gas : Phase::water);
     ps_.mat[i] = static_cast<std::uint8_t>(mat);
@@ -76,6 +84,7 @@ void BubbleStage<D, Kernel>::init_particles() {
         if (mat.phase != around.phase) p_h += (D - 1) * cfg_.surface_tension / f.radius;
         set_state(i, f.material_index, p_h);
       }
+      if (f.rayleigh_pressure) add_rayleigh_pressure(f, block, set_state);
       continue;
     }
     // Hydrostatic start: p = rho0 g.(x - x_top), x_top the block corner highest against gravity.
@@ -83,7 +92,7 @@ void BubbleStage<D, Kernel>::init_particles() {
     for (int d = 0; d < D; ++d)
       if (gravity_[d] < 0) top[d] = f.hi[d];
     tops[b] = top;
-    const double rho0 = eos_[f.material_index].rho0;
+    const double rho0 = reference_density(eos_[f.material_index]);
     for_each_lattice_site<D>(f, dx, [&](const Vec<D>& x) {
       const double p_h =
           f.initial_pressure == InitialPressure::hydrostatic ? rho0 * gravity_.dot(x - top) : 0.0;
@@ -104,6 +113,35 @@ void BubbleStage<D, Kernel>::init_particles() {
   // Every rank made every site; rank 0's copy cuts the domain (equal weights), then each rank
   // keeps the sites in its own box.
   keep_own_sites(decomp_, ps_);
+}
+
+template <int D, class Kernel>
+template <class SetState>
+void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
+                                                   const std::vector<std::size_t>& block,
+                                                   const SetState& set_state) {
+  // The liquid of the block around the centre, outside the sphere: the pressure field of a
+  // bubble at rest in an unbounded liquid, p = p_inf + (p_B - p_inf) R/r (the potential flow
+  // of eq. 2.44 at R' = 0), on top of the block's pressure; p_B, p_inf the reference-state
+  // pressures of the sphere's and of the liquid's EOS.
+  const Vec<D> centre = make_vec<D>(f.centre);
+  std::size_t around = cfg_.fill.size();
+  for (std::size_t b = 0; b < cfg_.fill.size() && around == cfg_.fill.size(); ++b) {
+    const FillConfig& fb = cfg_.fill[b];
+    if (fb.shape != FillShape::block) continue;
+    bool in = true;
+    for (int d = 0; d < D; ++d) in = in && f.centre[d] >= fb.lo[d] && f.centre[d] <= fb.hi[d];
+    if (in) around = b;
+  }
+  if (around == cfg_.fill.size()) return;  // the config checks that the centre is in a block
+  const int liquid = cfg_.fill[around].material_index;
+  const double dp =
+      reference_state_pressure(eos_[f.material_index]) - reference_state_pressure(eos_[liquid]);
+  for (std::size_t i = 0; i < ps_.size(); ++i) {
+    const double r = (ps_.x[i] - centre).norm();
+    if (ps_.mat[i] != liquid || block[i] != around || r < f.radius) continue;
+    set_state(i, liquid, ps_.p[i] - reference_state_pressure(eos_[liquid]) + dp * f.radius / r);
+  }
 }
 
 template <int D, class Kernel>
@@ -273,9 +311,9 @@ void BubbleStage<D, Kernel>::evaluate() {
   cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
   density_pass();
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    const TaitEos& eos = eos_[ps_.mat[i]];
-    ps_.p[i] = eos.pressure(ps_.rho[i]);
-    ps_.c[i] = eos.sound_speed(ps_.rho[i]);
+    const BubbleEos& eos = eos_[ps_.mat[i]];
+    ps_.p[i] = pressure(eos, ps_.rho[i]);
+    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
   }
   const double t2 = MPI_Wtime();
   decomp_.halo().refresh(ps_, comm_);
@@ -311,13 +349,14 @@ DtLimits BubbleStage<D, Kernel>::compute_dt() const {
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, comm_);
   double nu_max = 0;
-  for (std::size_t m = 0; m < eos_.size(); ++m) nu_max = std::max(nu_max, eta_[m] / eos_[m].rho0);
+  for (std::size_t m = 0; m < eos_.size(); ++m)
+    nu_max = std::max(nu_max, eta_[m] / reference_density(eos_[m]));
   if (cfg_.viscosity != ViscosityModel::hu_adams) nu_max = 0;
   DtLimits l = stable_dt(h_, global[0], global[1], global[2], nu_max,
                          DtFactors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor});
   if (sigma_ > 0) {
-    double rho_min = eos_[0].rho0;
-    for (const TaitEos& e : eos_) rho_min = std::min(rho_min, e.rho0);
+    double rho_min = reference_density(eos_[0]);
+    for (const BubbleEos& e : eos_) rho_min = std::min(rho_min, reference_density(e));
     l.capillary = capillary_dt(h_, rho_min, sigma_);
   }
   return l;

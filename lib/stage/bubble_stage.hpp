@@ -11,7 +11,7 @@
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
 #include "diag/gauges.hpp"
-#include "eos/tait.hpp"
+#include "eos/bubble_eos.hpp"
 #include "io/case_config.hpp"
 #include "nbr/cell_list.hpp"
 #include "stage/stage_common.hpp"
@@ -68,6 +68,11 @@ class BubbleStage {
   static DtLimits initial_dt_estimate(const CaseConfig& cfg);
 
  private:
+  /// fill entry f (a sphere, liquid_pressure: rayleigh): the liquid around it starts in the
+  /// pressure field of a bubble at rest.
+  template <class SetState>
+  void add_rayleigh_pressure(const FillConfig& f, const std::vector<std::size_t>& block,
+                             const SetState& set_state);
   void density_pass();
   void force_pass();
   template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
@@ -86,7 +91,7 @@ class BubbleStage {
   Box<D> domain_, grid_box_;
   MirrorWalls<D> walls_;
   Decomposition<D> decomp_;
-  std::vector<TaitEos> eos_;
+  std::vector<BubbleEos> eos_;  ///< per material (Tait or polytropic gas)
   std::vector<double> eta_;
   Vec<D> gravity_;
   bool multiphase_;  ///< a liquid and a gas: interface sharpness force (2.33)

@@ -24,6 +24,8 @@ Eos make_eos(const MaterialConfig& m) {
       return m.mie_gruneisen;
     case EosType::polynomial:
       return m.polynomial;
+    case EosType::polytropic:
+      return m.polytropic;
     case EosType::tait:
     default:
       return TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure};

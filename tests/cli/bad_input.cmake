@@ -260,6 +260,18 @@ uwx_bad_input(material_bad_phase
 uwx_bad_input(material_sound_speed_and_reference_pressure
   EDIT "    sound_speed: 20" "    sound_speed: 20\n    reference_pressure: 1000"
   EXPECT "case.yaml:13: materials.water.reference_pressure: give sound_speed or reference_pressure, not both")
+uwx_bad_input(polytropic_exponent_zero
+  EDIT "    sound_speed: 20\n" "    eos: polytropic\n    pressure: 1000\n    exponent: 0\n"
+  EXPECT "case.yaml:14: materials.water.exponent: expected a number in (0, 20], got 0")
+uwx_bad_input(polytropic_without_pressure
+  EDIT "    sound_speed: 20\n" "    eos: polytropic\n"
+  EXPECT "materials.water.pressure: missing required key")
+uwx_bad_input(polytropic_with_tait_key
+  EDIT "    sound_speed: 20\n" "    eos: polytropic\n    pressure: 1000\n    gamma: 1.4\n"
+  EXPECT "case.yaml:14: materials.water.gamma: unknown key")
+uwx_bad_input(fill_circle_rayleigh_pressure
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: 0.1, liquid_pressure: rayleigh}"
+  EXPECT "case.yaml:15: fill[1].liquid_pressure: rayleigh is the field of a sphere (dimension 3)")
 uwx_bad_input(fill_sphere_in_2d
   EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: sphere, centre: [0.2, 0.2], radius: 0.1}"
   EXPECT "case.yaml:15: fill[1].shape: sphere needs dimension 3 (use circle)")

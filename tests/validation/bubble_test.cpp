@@ -82,7 +82,8 @@ AtRest run_at_rest(double sigma, double isf, long steps) {
 
 }  // namespace
 
-// Measured (dx = 1/40, 1500 steps, t = 0.79): |v|max = 4.9e-4 without the interface force;
+// Measured (dx = 1/40, 1500 steps, t = 0.79): |v|max = 1.5e-13 without the interface force
+// (4.9e-4 before the particle mass came from the kernel's lattice sum, issue 7);
 // with it (0.08) the interface first opens a gap of about a particle spacing (|v|max = 0.086 at
 // t = 0.05, a Mach number of 0.009), then settles (0.0078 at the end). Surface tension without
 // the interface force drives parasitic currents of 0.14 (0.07 at the end): the interface
