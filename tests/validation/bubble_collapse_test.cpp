@@ -1,0 +1,177 @@
+// Bubble collapse against Rayleigh-Plesset (issue 7, item 3; docs/validation.md): the thesis's
+// CASE 1 bubble at Rmax at rest (inputs/bubble_collapse_rp.yaml, one octant) at a coarse
+// resolution. The reference comes from lib/bubble/rayleigh_plesset: Rmax and P_Rmax from the
+// transition state (P0, R0) of the thesis (§3.4), then the collapse from Rmax at rest with
+// P_B = P_Rmax (Rmax/R)^(3 kappa). The SPH radius R = (3 * 8 V / (4 pi))^(1/3), V the gas volume.
+// UWX_BUBBLE_COLLAPSE_SET="key=value;key=value" overrides case keys (e.g. a wrong gas exponent)
+// and UWX_BUBBLE_COLLAPSE_CASE names another case file (e.g. the thesis's gas law, eq. 2.45), to
+// show the check can fail; the reference stays that of the thesis's state.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bubble/rayleigh_plesset.hpp"
+#include "io/case_config.hpp"
+#include "io/yaml_reader.hpp"
+#include "kernel/wendland.hpp"
+#include "stage/bubble_stage.hpp"
+
+namespace uwx {
+
+namespace {
+
+const std::string kCase = std::string(UWX_SOURCE_DIR) + "/inputs/bubble_collapse_rp.yaml";
+
+/// The case file: kCase, or UWX_BUBBLE_COLLAPSE_CASE (a variant, e.g. the thesis's gas law).
+std::string case_file() {
+  const char* c = std::getenv("UWX_BUBBLE_COLLAPSE_CASE");
+  return c ? c : kCase;
+}
+
+// The thesis's CASE 1 transition state (§3.4) and depth.
+bubble::RpParams case1() {
+  bubble::RpParams p;
+  p.p0 = 80.330e6, p.r0 = 0.0446498, p.depth = 3.5, p.gamma = 1.25;
+  return p;
+}
+
+// Rayleigh-Plesset from Rmax at rest, Rmax and P_Rmax from the transition state.
+bubble::RpParams collapse_reference() {
+  const bubble::RpParams t = case1();
+  const bubble::RpResult first = bubble::solve_rayleigh_plesset(t);
+  bubble::RpParams p = t;
+  p.r0 = first.r_max;
+  p.p0 = first.p_at_r_max;  // P0 (R0/Rmax)^3.75, thesis eq. 2.43
+  return p;
+}
+
+CaseConfig read(const std::vector<std::string>& overrides, const std::string& file) {
+  YamlReader r = YamlReader::from_file(file);
+  for (const std::string& o : overrides) r.set_override(o);
+  return read_case(r);
+}
+
+double gas_volume(const ParticleSet<3>& ps) {
+  double v = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i)
+    if (ps.phase[i] == static_cast<std::uint8_t>(Phase::gas)) v += ps.vol[i];
+  double sum = 0;
+  MPI_Allreduce(&v, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return sum;
+}
+
+struct Collapse {
+  double t_min = 0, r_min = 1e30;       ///< first minimum of R
+  double t_rebound = 0, r_rebound = 0;  ///< the largest R after it
+  double v_max = 0;                     ///< largest particle speed [m/s]
+  double wall = 0;                      ///< wall-clock seconds
+  long steps = 0;
+  std::uint64_t particles = 0;
+  CaseConfig cfg;
+};
+
+/// Runs the case (with the overrides and those of UWX_BUBBLE_COLLAPSE_SET) to t_stop and tracks
+/// R(t) after every step; with `csv`, writes t,R every diagnostics interval to it.
+Collapse run_collapse(std::vector<std::string> overrides, double t_stop,
+                      const char* csv = nullptr) {
+  if (const char* extra = std::getenv("UWX_BUBBLE_COLLAPSE_SET")) {
+    std::stringstream s(extra);
+    for (std::string o; std::getline(s, o, ';');)
+      if (!o.empty()) overrides.push_back(o);
+  }
+  Collapse c;
+  c.cfg = read(overrides, case_file());
+  BubbleStage<3, WendlandC2Kernel<3>> stage(c.cfg, MPI_COMM_WORLD);
+  stage.init_particles();
+  std::FILE* out = csv ? std::fopen(csv, "w") : nullptr;
+  if (out) std::fprintf(out, "t,R\n");
+  double next_row = 0;
+  bool past_min = false;
+  double r_start = 0;  // the SPH radius at t = 0 (the lattice's sphere is not exactly Rmax)
+  const double t0 = MPI_Wtime();
+  while (stage.time() < t_stop) {
+    const double r =
+        std::cbrt(3.0 * 8.0 * gas_volume(stage.particles()) / (4.0 * std::numbers::pi));
+    if (out && stage.time() >= next_row) {
+      std::fprintf(out, "%.6e,%.6e\n", stage.time(), r);
+      next_row += c.cfg.diagnostics_interval;
+    }
+    if (stage.steps() == 0) r_start = r;
+    if (!past_min && r < c.r_min) c.r_min = r, c.t_min = stage.time();
+    // Past the minimum once R has fallen by a fifth and grown again by a tenth of that fall.
+    if (!past_min && c.r_min < 0.8 * r_start && r > c.r_min + 0.1 * (r_start - c.r_min))
+      past_min = true;
+    if (past_min && r > c.r_rebound) c.r_rebound = r, c.t_rebound = stage.time();
+    double v = 0;
+    for (std::size_t i = 0; i < stage.particles().n_owned; ++i)
+      v = std::max(v, stage.particles().v[i].norm());
+    c.v_max = std::max(c.v_max, v);
+    stage.step();
+  }
+  if (out) std::fclose(out);
+  c.wall = MPI_Wtime() - t0;
+  c.steps = stage.steps();
+  c.particles = stage.global_count();
+  return c;
+}
+
+}  // namespace
+
+// The case file holds the state the reference starts from.
+TEST(BubbleCollapse, CaseFileHoldsTheRayleighPlessetState) {
+  const bubble::RpParams rp = collapse_reference();
+  const CaseConfig cfg = read({}, kCase);
+  const MaterialConfig& water = cfg.materials[0];
+  const MaterialConfig& gas = cfg.materials[1];
+  ASSERT_EQ(gas.eos, EosType::polytropic);
+  EXPECT_NEAR(cfg.fill.back().radius, rp.r0, 1e-6);
+  EXPECT_NEAR(gas.polytropic.p_ref, rp.p0, 0.1);
+  EXPECT_DOUBLE_EQ(gas.polytropic.kappa, rp.gamma);
+  EXPECT_NEAR(water.background_pressure, rp.p_ref(), 1e-6);
+  EXPECT_DOUBLE_EQ(cfg.momentum_reference_pressure, 0.0);  // see the case file
+  EXPECT_TRUE(cfg.fill.back().rayleigh_pressure);
+}
+
+// Measured (dx = 0.18 m, 5,832 particles, 1,646 steps, 42 s): t_min = 0.04678 s against RP
+// 0.04632 s (+0.97 %), |v|max = 149.8 m/s. Wrong states fail: P_ref = P_atm (both water
+// backgrounds 101325) +21.9 %; gas exponent 3: -12.9 % (docs/validation.md, "Bubble collapse").
+TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
+  const bubble::RpParams rp = collapse_reference();
+  const bubble::RpResult ref = bubble::solve_rayleigh_plesset(rp);
+  const Collapse c = run_collapse({"particles.spacing=0.18"}, 1.35 * ref.t_min);
+  const double err = (c.t_min - ref.t_min) / ref.t_min;
+  std::printf(
+      "bubble collapse, dx = %g m, %llu particles: %ld steps in %.1f s; t_min = %.5f s (RP "
+      "%.5f s, error %+.2f %%), R_min = %.4f m (RP %.4f m), |v|max = %.1f m/s (c0 = %g m/s)\n",
+      c.cfg.spacing, static_cast<unsigned long long>(c.particles), c.steps, c.wall, c.t_min,
+      ref.t_min, 100 * err, c.r_min, ref.r_min, c.v_max, c.cfg.materials[0].sound_speed);
+  EXPECT_LT(std::abs(err), 0.10);
+  EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);  // a minimum, not the end of the run
+}
+
+// The resolution study of docs/validation.md, one row per run (not in CI: minutes per run):
+//   UWX_BUBBLE_COLLAPSE_SET="particles.spacing=0.09" UWX_BUBBLE_COLLAPSE_CSV=r.csv
+//     bubble_collapse_test --gtest_also_run_disabled_tests --gtest_filter=*Study*
+TEST(BubbleCollapse, DISABLED_StudyRow) {
+  const bubble::RpParams rp = collapse_reference();
+  const bubble::RpResult ref = bubble::solve_rayleigh_plesset(rp);
+  const Collapse c = run_collapse({}, 1.15 * ref.period, std::getenv("UWX_BUBBLE_COLLAPSE_CSV"));
+  std::printf(
+      "STUDY dx=%g particles=%llu steps=%ld wall=%.0f t_min=%.5f rp_t_min=%.5f err_t=%+.2f%% "
+      "r_min=%.4f rp_r_min=%.4f t_rebound=%.5f r_rebound=%.4f rp_r_rebound=%.4f "
+      "err_r=%+.2f%% v_max=%.1f c0=%g\n",
+      c.cfg.spacing, static_cast<unsigned long long>(c.particles), c.steps, c.wall, c.t_min,
+      ref.t_min, 100 * (c.t_min / ref.t_min - 1), c.r_min, ref.r_min, c.t_rebound, c.r_rebound,
+      ref.r_max, 100 * (c.r_rebound / ref.r_max - 1), c.v_max, c.cfg.materials[0].sound_speed);
+}
+
+}  // namespace uwx
