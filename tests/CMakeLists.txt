@@ -34,7 +34,12 @@ foreach(src ${UWX_MPI_TESTS})
   add_executable(${name} ${src} unit/main.cpp)
   target_link_libraries(${name} PRIVATE uwx_core uwx_decomp GTest::gtest)
   target_compile_definitions(${name} PRIVATE UWX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  foreach(np 1 2 3 4)
+  # The CI-sized explosion run is long (~1 min): on 2 ranks only, as issue 7 asks.
+  set(nps 1 2 3 4)
+  if(name STREQUAL "explosion_ci_test")
+    set(nps 2)
+  endif()
+  foreach(np ${nps})
     add_test(NAME mpi.${name}.np${np}
              COMMAND ${UWX_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:${name}>)
     set_tests_properties(mpi.${name}.np${np} PROPERTIES LABELS mpi ENVIRONMENT "${UWX_MPI_ENV}"

@@ -89,7 +89,18 @@ TEST(ChargeCases, BubbleCaseGainsTheSizedBubble) {
   EXPECT_EQ(b.fill[1].material_index, 1);
   EXPECT_EQ(b.fill[1].radius, 0.56);
   EXPECT_EQ(b.fill[1].centre, c.charge.centre);
-  EXPECT_EQ(b.materials[1].background_pressure, 5300.0);
+  EXPECT_TRUE(b.fill[1].rayleigh_pressure);
+  // The thesis's Tait gas (2.45): P0 = c0^2 rho0 / gamma = P(Rmax).
+  EXPECT_NEAR(b.materials[1].sound_speed * b.materials[1].sound_speed * b.materials[1].density /
+                  b.materials[1].gamma,
+              5300.0, 1e-9);
+  // The polytropic gas: p = P(Rmax) at rho0.
+  CaseConfig cp = c;
+  cp.materials[1].eos = EosType::polytropic;
+  cp.materials[1].polytropic.rho0 = 1.0;
+  const CaseConfig bp = bubble_case_with(cp, s);
+  EXPECT_EQ(bp.materials[1].polytropic.p_ref, 5300.0);
+  EXPECT_NEAR(bp.materials[1].sound_speed, std::sqrt(1.25 * 5300.0 / 1.0), 1e-9);
   EXPECT_EQ(c.fill.size(), 1u);  // the case itself is unchanged
 }
 
