@@ -100,10 +100,18 @@ CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s) 
   fill.centre = q.centre;
   fill.radius = r;
   fill.line = q.line;
+  fill.rayleigh_pressure = c.dimension == 3;  // the liquid in the field of a bubble at rest
   b.fill.push_back(fill);
   MaterialConfig& gas = b.materials[q.gas_index];
-  // The gas at rest at P(Rmax) (thesis eq. 2.43) at its reference density.
-  gas.background_pressure = s.p_at_r_max;
+  if (gas.eos == EosType::polytropic) {
+    // p = P(Rmax) (rho/rho0)^kappa (thesis eq. 2.43 in density form).
+    gas.polytropic.p_ref = s.p_at_r_max;
+    gas.sound_speed = gas.polytropic.sound_speed(gas.polytropic.rho0);
+  } else {
+    // The thesis's form (2.45): Tait with P0 = P(Rmax), c0 = sqrt(gamma P0 / rho0); its
+    // background_pressure stays as given.
+    gas.sound_speed = std::sqrt(gas.gamma * s.p_at_r_max / gas.density);
+  }
   return b;
 }
 
