@@ -21,6 +21,7 @@
 #include "io/log.hpp"
 #include "io/yaml_reader.hpp"
 #include "stage/bubble_stage.hpp"
+#include "stage/charge_cases.hpp"
 #include "stage/shock_stage.hpp"
 #include "stage/simulation.hpp"
 
@@ -110,6 +111,14 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
     else
       log_line(comm, strfmt("  fill (line %d): %s, %zu particles", f.line, f.material.c_str(), n));
   }
+  if (c.charge.enabled)
+    log_line(comm, strfmt("  charge (line %d): %g kg of TNT at %g m depth: an explosion run, first "
+                          "the charge's shock stage (1D spherical, radius %g m) until the "
+                          "transition, then this bubble stage with a %s bubble of the sized Rmax "
+                          "centred at (%g, %g, %g) m",
+                          c.charge.line, c.charge.mass, c.charge.transition.depth,
+                          charge_radius(c.charge.mass), c.charge.gas.c_str(), c.charge.centre[0],
+                          c.charge.centre[1], c.charge.centre[2]));
   log_line(
       comm,
       strfmt("  particles: %zu, spacing %g m, kernel %s, h = %g m (h/dx = %g), support %g m", total,
