@@ -13,6 +13,7 @@
 #include "decomp/particle_pack.hpp"
 #include "diag/bubble.hpp"
 #include "diag/dam_front.hpp"
+#include "diag/gas_state.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "io/csv.hpp"
@@ -170,7 +171,8 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   std::vector<std::string> bubble_columns{"t", "volume", "radius_equiv", "x_c"};
   if (D > 1) bubble_columns.push_back("y_c");
   if (D > 2) bubble_columns.push_back("z_c");
-  for (const char* c : {"v_c", "circularity", "top", "bottom"}) bubble_columns.push_back(c);
+  for (const char* c : {"v_c", "circularity", "top", "bottom", "mean_gas_pressure"})
+    bubble_columns.push_back(c);
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
   std::unique_ptr<CsvWriter> gauges_csv;
   const std::string gauges_path = (out / "gauges.csv").string();
@@ -283,6 +285,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       std::vector<double> row{stage.time(), b.volume, b.radius_equiv};
       for (int d = 0; d < D; ++d) row.push_back(b.centroid[d]);
       for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) row.push_back(x);
+      row.push_back(measure_gas<D>(stage.particles(), comm).mean_pressure);  // collective
       bubble_csv->row(row);
     }
   };
