@@ -359,6 +359,22 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.bubble = r.get_bool(o, "output", "bubble", c.has_gas());
 }
 
+/// The keys `transition:` and `charge:` share: depth, tolerance, k1, rmax (the sizing),
+/// atmospheric_pressure and gravity (of P_ref = P_atm + rho g D).
+void read_criterion(YamlReader& r, YAML::Node& map, const std::string& path, TransitionConfig& tc) {
+  tc.enabled = true;
+  tc.depth = r.get_number(map, path, "depth", non_negative("m"));
+  tc.tolerance = r.get_number(map, path, "tolerance",
+                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
+  tc.k1 = r.get_number(map, path, "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
+  const std::string rm =
+      r.get_choice(map, path, "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
+  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
+  tc.atmospheric_pressure =
+      r.get_number(map, path, "atmospheric_pressure", non_negative("Pa"), 101325.0);
+  tc.gravity = r.get_number(map, path, "gravity", non_negative("m/s^2"), 9.81);
+}
+
 /// transition: {depth, tolerance, k1, symmetry, rmax, water_density, atmospheric_pressure,
 /// gravity} (optional; the shock stage in 3D only).
 void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -370,23 +386,13 @@ void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
            "spherical (the K1 law is for a spherical bubble)");
   YAML::Node t = r.get_map(root, "", "transition", true);
   TransitionConfig& tc = c.transition;
-  tc.enabled = true;
-  tc.depth = r.get_number(t, "transition", "depth", non_negative("m"));
-  tc.tolerance = r.get_number(t, "transition", "tolerance",
-                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
-  tc.k1 = r.get_number(t, "transition", "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
+  read_criterion(r, t, "transition", tc);
   const std::string sym = r.get_choice(t, "transition", "symmetry", {"1", "2", "4", "8"}, "1");
   tc.symmetry = std::stod(sym);
   if (c.geometry == Geometry::spherical && tc.symmetry != 1.0)
     r.fail(static_cast<const YAML::Node&>(t)["symmetry"], "transition.symmetry",
            "must be 1 with domain.geometry: spherical (the 1D sphere is the whole charge)");
-  const std::string rm =
-      r.get_choice(t, "transition", "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
-  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
   tc.water_density = r.get_number(t, "transition", "water_density", positive("kg/m^3"), 1000.0);
-  tc.atmospheric_pressure =
-      r.get_number(t, "transition", "atmospheric_pressure", non_negative("Pa"), 101325.0);
-  tc.gravity = r.get_number(t, "transition", "gravity", non_negative("m/s^2"), 9.81);
 }
 
 /// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
@@ -480,17 +486,7 @@ void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (r.has(q, "shock_spacing"))  // written to the resolved case only when given
     ch.shock_spacing = r.get_number(q, "charge", "shock_spacing", positive("m"));
   TransitionConfig& tc = ch.transition;
-  tc.enabled = true;
-  tc.depth = r.get_number(q, "charge", "depth", non_negative("m"));
-  tc.tolerance = r.get_number(q, "charge", "tolerance",
-                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
-  tc.k1 = r.get_number(q, "charge", "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
-  const std::string rm =
-      r.get_choice(q, "charge", "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
-  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
-  tc.atmospheric_pressure =
-      r.get_number(q, "charge", "atmospheric_pressure", non_negative("Pa"), 101325.0);
-  tc.gravity = r.get_number(q, "charge", "gravity", non_negative("m/s^2"), 9.81);
+  read_criterion(r, q, "charge", tc);
   tc.water_density = 1000.0;
   for (const MaterialConfig& m : c.materials)
     if (m.phase == MaterialPhase::liquid) {
