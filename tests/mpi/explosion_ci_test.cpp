@@ -68,10 +68,11 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   const double first_period = b.state.t + to_rmax + t[k_min];
   const double empirical = bubble::first_period(b.state.w, b.state.depth);
   if (testing::comm_rank() == 0)
-    std::printf("t* = %.3g s, Rmax = %.4f m, to Rmax %.4f s, bubble minimum at %.4f s: first "
-                "period %.4f s, empirical %.4f s (%+.1f %%); R(min)/Rmax = %.2f\n",
-                b.state.t, b.r_max_used, to_rmax, t[k_min], first_period, empirical,
-                100 * (first_period / empirical - 1), std::cbrt(v[k_min] / v[0]));
+    std::printf(
+        "t* = %.3g s, Rmax = %.4f m, to Rmax %.4f s, bubble minimum at %.4f s: first "
+        "period %.4f s, empirical %.4f s (%+.1f %%); R(min)/Rmax = %.2f\n",
+        b.state.t, b.r_max_used, to_rmax, t[k_min], first_period, empirical,
+        100 * (first_period / empirical - 1), std::cbrt(v[k_min] / v[0]));
   EXPECT_NEAR(first_period / empirical, 1.0, 0.25);
 }
 
