@@ -124,3 +124,46 @@ TEST(Bubble, AtRestWithSurfaceTensionHasTheLaplaceJump) {
 }
 
 }  // namespace uwx
+
+namespace uwx {
+
+TEST(Bubble, GasFractionFieldMarksTheInterface) {
+  // The output field gas_fraction (BubbleStage::output_fields): 1 deeper than the kernel's
+  // reach (3h) inside the gas, 0 as deep in the water, above 1/2 on every gas particle and below
+  // it on every water particle (so the contour C = 1/2 separates the phases), and between 0.2
+  // and 0.8 within dx/2 of the circle r = R (a step smoothed over h = 1.2 dx).
+  YamlReader r = YamlReader::from_string(at_rest_case(0.0, 0.0), "case.yaml");
+  const CaseConfig cfg = read_case(r);
+  BubbleStage<2, GaussianKernel<2>> stage(cfg, MPI_COMM_WORLD);
+  stage.init_particles();
+  stage.evaluate();
+  const ExtraFields f = stage.output_fields();
+  ASSERT_EQ(f.size(), 1u);
+  ASSERT_EQ(f[0].first, "gas_fraction");
+  const auto& c = f[0].second;
+  const auto& ps = stage.particles();
+  const double reach = 3.0 * cfg.h();
+  std::size_t n_edge = 0;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    const double d = (ps.x[i] - Vec<2>(0.5, 0.5)).norm() - 0.25;
+    if (d < -reach) {
+      EXPECT_DOUBLE_EQ(c[i], 1.0) << "gas particle " << i;
+    }
+    if (d > reach) {
+      EXPECT_DOUBLE_EQ(c[i], 0.0) << "water particle " << i;
+    }
+    if (ps.phase[i] == static_cast<std::uint8_t>(Phase::gas)) {
+      EXPECT_GT(c[i], 0.5) << "gas particle " << i;
+    } else {
+      EXPECT_LT(c[i], 0.5) << "water particle " << i;
+    }
+    if (std::abs(d) < 0.5 * cfg.spacing) {
+      ++n_edge;
+      EXPECT_GT(c[i], 0.2) << i;
+      EXPECT_LT(c[i], 0.8) << i;
+    }
+  }
+  EXPECT_GT(n_edge, 0u);
+}
+
+}  // namespace uwx
