@@ -3,8 +3,11 @@
 // products' state (volume V, volume-weighted mean pressure p) is compared every step with the
 // empirical gas law p = K1 (W/V)^1.25 (thesis eq. 2.1); when they agree to a relative tolerance
 // the stage stops and (t*, P0 = p, R0 = (3V/4π)^(1/3)) size the bubble: Rmax from
-// Rayleigh-Plesset (thesis eq. 2.44) and from the empirical law (thesis eq. 2.2), their mean by
-// default, and the gas pressure at Rmax from the adiabat (thesis eq. 2.43).
+// Rayleigh-Plesset (thesis eq. 2.44), from Keller-Miksis (1980; the liquid's compressibility)
+// and from the empirical law (thesis eq. 2.2), and the gas pressure at Rmax from the adiabat
+// (thesis eq. 2.43). The default is Keller-Miksis: on the resolved shock solution the criterion
+// fires at ~200 MPa, where the incompressible (2.44) keeps the energy the liquid radiates as
+// sound and overshoots the empirical Rmax by ~10 % (docs/validation.md "Transition point").
 #include <string>
 
 #include "bubble/empirical.hpp"
@@ -37,8 +40,9 @@ class TransitionDetector {
   double last_error_ = 0.0;
 };
 
-/// Which maximum radius the bubble stage starts from.
-enum class RmaxChoice { mean, rayleigh_plesset, empirical };
+/// Which maximum radius the bubble stage starts from: the mean of Rayleigh-Plesset and the
+/// empirical value (the thesis), one of them, or Keller-Miksis (the default).
+enum class RmaxChoice { mean, rayleigh_plesset, empirical, keller_miksis };
 
 /// The transition state and where the charge sits.
 struct TransitionState {
@@ -54,18 +58,25 @@ struct TransitionState {
 struct BubbleSizing {
   TransitionState state;
   double r0 = 0.0;               ///< (3 V / 4 pi)^(1/3) [m]
-  double r_max_rp = 0.0;         ///< Rayleigh-Plesset from (P0, R0) at rest [m]
+  double r_max_rp = 0.0;         ///< Rayleigh-Plesset (2.44) from (P0, R0) at rest [m]
+  double r_max_km = 0.0;         ///< Keller-Miksis from (P0, R0) at rest [m]
   double r_max_empirical = 0.0;  ///< K_R (W / (D + 10))^(1/3) [m]
   double r_max_used = 0.0;       ///< per RmaxChoice [m]
-  RmaxChoice choice = RmaxChoice::mean;
+  RmaxChoice choice = RmaxChoice::keller_miksis;
   double p_at_r_max = 0.0;             ///< P0 (R0 / Rmax_used)^(3 gamma_g) [Pa], thesis eq. 2.43
   double half_period_rp = 0.0;         ///< time from R0 to the RP maximum [s]
+  double half_period_km = 0.0;         ///< time from R0 to the Keller-Miksis maximum [s]
   double half_period_empirical = 0.0;  ///< K_T W^(1/3) / (D + 10)^(5/6) / 2 [s]
   double p_ref = 0.0;                  ///< P_atm + rho g D [Pa]
+  double sound_speed = 0.0;            ///< c of Keller-Miksis [m/s]
+
+  /// The time from t* to the maximum of the model that sized r_max_used (the mean of the two
+  /// half periods with RmaxChoice::mean).
+  double time_to_r_max() const;
 };
 
-/// Size the bubble from the transition state. `liquid` gives rho, p_atm, g, gamma, mu, sigma,
-/// Keller-Miksis and c (its p0, r0 and depth are taken from `s`).
+/// Size the bubble from the transition state. `liquid` gives rho, p_atm, g, mu, sigma and the
+/// sound speed c of Keller-Miksis (its p0, r0, depth, gamma and keller_miksis are set here).
 BubbleSizing size_bubble(const TransitionState& s, const RpParams& liquid, RmaxChoice choice,
                          const BubbleConstants& c = {});
 

@@ -360,23 +360,27 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
 }
 
 /// The keys `transition:` and `charge:` share: depth, tolerance, k1, rmax (the sizing),
-/// atmospheric_pressure and gravity (of P_ref = P_atm + rho g D).
+/// water_sound_speed (of Keller-Miksis), atmospheric_pressure and gravity (of
+/// P_ref = P_atm + rho g D).
 void read_criterion(YamlReader& r, YAML::Node& map, const std::string& path, TransitionConfig& tc) {
   tc.enabled = true;
   tc.depth = r.get_number(map, path, "depth", non_negative("m"));
   tc.tolerance = r.get_number(map, path, "tolerance",
                               {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
   tc.k1 = r.get_number(map, path, "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
-  const std::string rm =
-      r.get_choice(map, path, "rmax", {"mean", "rayleigh_plesset", "empirical"}, "mean");
-  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : 2;
+  const std::string rm = r.get_choice(
+      map, path, "rmax", {"keller_miksis", "rayleigh_plesset", "empirical", "mean"},
+      "keller_miksis");
+  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : rm == "empirical" ? 2 : 3;
+  tc.water_sound_speed =
+      r.get_number(map, path, "water_sound_speed", positive("m/s"), 1500.0);
   tc.atmospheric_pressure =
       r.get_number(map, path, "atmospheric_pressure", non_negative("Pa"), 101325.0);
   tc.gravity = r.get_number(map, path, "gravity", non_negative("m/s^2"), 9.81);
 }
 
-/// transition: {depth, tolerance, k1, symmetry, rmax, water_density, atmospheric_pressure,
-/// gravity} (optional; the shock stage in 3D only).
+/// transition: {depth, tolerance, k1, symmetry, rmax, water_density, water_sound_speed,
+/// atmospheric_pressure, gravity} (optional; the shock stage in 3D only).
 void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (!r.has(root, "transition")) return;
   const YAML::Node& croot = root;

@@ -74,8 +74,9 @@ struct TransitionConfig {
   double tolerance = 0.005;  ///< relative distance to the K1 law that ends the stage
   double k1 = 1.396e5;       ///< K1 [Pa (kg/m^3)^-1.25]
   double symmetry = 1.0;     ///< the domain is 1/symmetry of the charge's surroundings (1, 2, 4, 8)
-  int rmax = 0;              ///< 0 mean, 1 rayleigh_plesset, 2 empirical (bubble::RmaxChoice)
+  int rmax = 3;  ///< 0 mean, 1 rayleigh_plesset, 2 empirical, 3 keller_miksis (bubble::RmaxChoice)
   double water_density = 1000.0;           ///< [kg/m^3] for Rayleigh-Plesset and P_ref
+  double water_sound_speed = 1500.0;       ///< c of Keller-Miksis [m/s]
   double atmospheric_pressure = 101325.0;  ///< [Pa]
   double gravity = 9.81;                   ///< [m/s^2] for P_ref = P_atm + rho g D
 };

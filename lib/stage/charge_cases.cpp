@@ -14,7 +14,7 @@ namespace {
 constexpr double kTntDensity = 1630.0;  // JwlEos default rho0 (TNT)
 
 const char* rmax_name(int r) {
-  return r == 1 ? "rayleigh_plesset" : r == 2 ? "empirical" : "mean";
+  return r == 0 ? "mean" : r == 1 ? "rayleigh_plesset" : r == 2 ? "empirical" : "keller_miksis";
 }
 
 }  // namespace
@@ -70,6 +70,7 @@ std::string shock_case_yaml(const CaseConfig& c) {
     << "  k1: " << f(t.k1) << "\n"
     << "  rmax: " << rmax_name(t.rmax) << "\n"
     << "  water_density: " << f(t.water_density) << "\n"
+    << "  water_sound_speed: " << f(t.water_sound_speed) << "\n"
     << "  atmospheric_pressure: " << f(t.atmospheric_pressure) << "\n"
     << "  gravity: " << f(t.gravity) << "\n"
     << "time: {end: " << f(t_end) << ", cfl: 0.25}\n"

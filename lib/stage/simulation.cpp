@@ -466,10 +466,7 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
         first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string().c_str()));
   const bubble::BubbleSizing& b = *first.transition;
   const CaseConfig bubble_case = bubble_case_with(cfg, b);
-  const double to_rmax = b.choice == bubble::RmaxChoice::rayleigh_plesset ? b.half_period_rp
-                         : b.choice == bubble::RmaxChoice::empirical
-                             ? b.half_period_empirical
-                             : 0.5 * (b.half_period_rp + b.half_period_empirical);
+  const double to_rmax = b.time_to_r_max();
   log_line(comm, strfmt("uwx: stage 2 of 2: the bubble stage, because the transition fired at "
                         "t* = %.4g s: a bubble of Rmax = %.4g m at rest, gas at P(Rmax) = %.5g Pa; "
                         "its t = 0 is t* + %.4g s after the detonation (the time to Rmax)",

@@ -59,6 +59,7 @@ class TransitionWatch {
     water.rho = cfg_.water_density;
     water.p_atm = cfg_.atmospheric_pressure;
     water.g = cfg_.gravity;
+    water.c = cfg_.water_sound_speed;
     sizing_ = bubble::size_bubble(s, water, static_cast<bubble::RmaxChoice>(cfg_.rmax), constants_);
     return true;
   }

@@ -63,8 +63,8 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
     if (v[k] < v[k_min]) k_min = k;
   ASSERT_GT(k_min, 0u);
   ASSERT_LT(k_min + 1, v.size()) << "no minimum before the end of the run";
-  // The mean of the two half periods, as Rmax is the mean of the two radii (rmax: mean).
-  const double to_rmax = 0.5 * (b.half_period_rp + b.half_period_empirical);
+  // The half period of the model that sized the bubble (rmax: keller_miksis by default).
+  const double to_rmax = b.time_to_r_max();
   const double first_period = b.state.t + to_rmax + t[k_min];
   const double empirical = bubble::first_period(b.state.w, b.state.depth);
   if (testing::comm_rank() == 0)

@@ -106,8 +106,17 @@ TEST(ShockSphere1D, TransitionCriterionFiresOnCase1) {
   }
   ASSERT_TRUE(fired) << "no transition by 1 ms";
   const bubble::BubbleSizing& s = *watch.sizing();
-  std::printf("t* = %.2f us, P0 = %.1f MPa, R0 = %.2f cm, Rmax RP %.4f m, empirical %.4f m\n",
-              s.state.t * 1e6, s.state.p0 / 1e6, s.r0 * 1e2, s.r_max_rp, s.r_max_empirical);
+  std::printf(
+      "t* = %.2f us, P0 = %.1f MPa, R0 = %.2f cm, Rmax Rayleigh-Plesset %.4f m (%+.1f %%), "
+      "Keller-Miksis %.4f m (%+.1f %%), empirical %.4f m\n",
+      s.state.t * 1e6, s.state.p0 / 1e6, s.r0 * 1e2, s.r_max_rp,
+      100 * (s.r_max_rp / s.r_max_empirical - 1), s.r_max_km,
+      100 * (s.r_max_km / s.r_max_empirical - 1), s.r_max_empirical);
+  // Issue 5: the bubble sized from the transition state agrees with the empirical Rmax within
+  // 3 % -- with Keller-Miksis, the default (-1.2 % at this dx; docs/validation.md). The thesis's
+  // incompressible (2.44) gives +9.4 % here and is not held to it.
+  EXPECT_EQ(s.choice, bubble::RmaxChoice::keller_miksis);
+  EXPECT_NEAR(s.r_max_km / s.r_max_empirical, 1.0, 0.03);
   // On the K1 law by construction (thesis §2.6), and P at Rmax from (2.43).
   const double law = bubble::k1_law_pressure(watch.charge_mass(), s.state.volume);
   EXPECT_LT(std::abs(s.state.p0 / law - 1.0), cfg.transition.tolerance);

@@ -72,12 +72,43 @@ TEST(Transition, SizesTheCase1Bubble) {
                    b.r_max_rp);
   EXPECT_DOUBLE_EQ(size_bubble(case1(), water, RmaxChoice::empirical).r_max_used,
                    b.r_max_empirical);
+  EXPECT_DOUBLE_EQ(size_bubble(case1(), water, RmaxChoice::keller_miksis).r_max_used, b.r_max_km);
+}
+
+TEST(Transition, KellerMiksisSizingIsTheCompressibleSolution) {
+  RpParams water;
+  water.c = 1450.0;
+  const BubbleSizing b = size_bubble(case1(), water, RmaxChoice::keller_miksis);
+  RpParams km = water;
+  km.p0 = kP0;
+  km.r0 = kR0;
+  km.depth = kDepth;
+  km.keller_miksis = true;
+  const RpResult ref = solve_rayleigh_plesset(km);
+  // (R0 passes through the volume: equal to round-off)
+  EXPECT_NEAR(b.r_max_km, ref.r_max, 1e-12 * ref.r_max);
+  EXPECT_NEAR(b.half_period_km, ref.t_r_max, 1e-12 * ref.t_r_max);
+  EXPECT_DOUBLE_EQ(b.r_max_used, b.r_max_km);
+  EXPECT_DOUBLE_EQ(b.time_to_r_max(), b.half_period_km);
+  EXPECT_DOUBLE_EQ(b.sound_speed, 1450.0);
+  // The liquid radiates part of the energy: below the incompressible value (2.44), and a stiffer
+  // liquid comes closer to it.
+  EXPECT_LT(b.r_max_km, 0.97 * b.r_max_rp);
+  water.c = 1e5;
+  const BubbleSizing stiff = size_bubble(case1(), water, RmaxChoice::keller_miksis);
+  EXPECT_NEAR(stiff.r_max_km / stiff.r_max_rp, 1.0, 2e-3);
+  // The other choices' times to Rmax.
+  EXPECT_DOUBLE_EQ(size_bubble(case1(), water, RmaxChoice::mean).time_to_r_max(),
+                   0.5 * (stiff.half_period_rp + stiff.half_period_empirical));
+  EXPECT_DOUBLE_EQ(size_bubble(case1(), water, RmaxChoice::empirical).time_to_r_max(),
+                   stiff.half_period_empirical);
 }
 
 TEST(Transition, JsonHoldsEveryKey) {
   const std::string j = transition_json(size_bubble(case1(), RpParams{}, RmaxChoice::mean));
-  for (const char* key : {"t_star", "P0", "R0", "Rmax_RP", "Rmax_empirical", "Rmax_used",
-                          "Rmax_choice", "P_Rmax", "half_period_RP", "half_period_empirical"})
+  for (const char* key :
+       {"t_star", "P0", "R0", "Rmax_RP", "Rmax_KM", "Rmax_empirical", "Rmax_used", "Rmax_choice",
+        "P_Rmax", "half_period_RP", "half_period_KM", "half_period_empirical", "sound_speed"})
     EXPECT_NE(j.find(std::string("\"") + key + "\":"), std::string::npos) << key;
   EXPECT_EQ(j.front(), '{');
   EXPECT_NE(j.find("\"Rmax_choice\": \"mean\""), std::string::npos);
