@@ -117,13 +117,13 @@ std::string transition_json(const BubbleSizing& b) {
 
 std::string transition_summary(const BubbleSizing& b) {
   char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "transition at t* = %.4g s: P0 = %.4g Pa, R0 = %.4g m (K1-law error %.2g); "
-                "Rmax: Rayleigh-Plesset %.4f m, Keller-Miksis %.4f m, empirical %.4f m, used %.4f m "
-                "(%s); P at Rmax %.4g Pa",
-                b.state.t, b.state.p0, b.r0, b.state.error, b.r_max_rp, b.r_max_km,
-                b.r_max_empirical,
-                b.r_max_used, choice_name(b.choice), b.p_at_r_max);
+  std::snprintf(
+      buf, sizeof buf,
+      "transition at t* = %.4g s: P0 = %.4g Pa, R0 = %.4g m (K1-law error %.2g); "
+      "Rmax: Rayleigh-Plesset %.4f m, Keller-Miksis %.4f m, empirical %.4f m, used %.4f m "
+      "(%s); P at Rmax %.4g Pa",
+      b.state.t, b.state.p0, b.r0, b.state.error, b.r_max_rp, b.r_max_km, b.r_max_empirical,
+      b.r_max_used, choice_name(b.choice), b.p_at_r_max);
   return buf;
 }
 

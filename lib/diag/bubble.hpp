@@ -133,10 +133,36 @@ BubbleMetrics bubble_metrics(const std::vector<Vec<D>>& x, const std::vector<Vec
   return b;
 }
 
-/// bubble_metrics over the owned particles of phase gas on all ranks (collective).
+/// A symmetry plane of the bubble: x[axis] = at (a mirror wall through it).
+struct MirrorPlane {
+  int axis = 0;
+  double at = 0.0;
+};
+
+/// Append the mirror images of the gas particles [0, x.size()) across each plane in turn (the
+/// images of earlier planes' images too: two planes give the four quarters), velocities
+/// reflected: the whole bubble of which the particles are a half, a quarter or an octant.
+template <int D>
+void add_mirror_images(std::vector<Vec<D>>& x, std::vector<Vec<D>>& v, std::vector<double>& vol,
+                       const std::vector<MirrorPlane>& planes) {
+  for (const MirrorPlane& p : planes) {
+    const std::size_t n = x.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec<D> xm = x[k], vm = v[k];
+      xm[p.axis] = 2.0 * p.at - xm[p.axis];
+      vm[p.axis] = -vm[p.axis];
+      x.push_back(xm);
+      v.push_back(vm);
+      vol.push_back(vol[k]);
+    }
+  }
+}
+
+/// bubble_metrics over the owned particles of phase gas on all ranks (collective), with their
+/// mirror images across `planes` (output.bubble_symmetry).
 template <int D, class Kernel>
 BubbleMetrics measure_bubble(const ParticleSet<D>& ps, const Kernel& kernel, double grid_dx,
-                             MPI_Comm comm) {
+                             MPI_Comm comm, const std::vector<MirrorPlane>& planes = {}) {
   struct Gas {
     std::uint64_t id;
     double x[D], v[D], vol;
@@ -180,6 +206,7 @@ BubbleMetrics measure_bubble(const ParticleSet<D>& ps, const Kernel& kernel, dou
       }
       vol[k] = all[k].vol;
     }
+    add_mirror_images<D>(x, v, vol, planes);
     b = bubble_metrics<D>(x, v, vol, kernel, grid_dx);
   }
   MPI_Bcast(&b, sizeof b, MPI_BYTE, 0, comm);

@@ -1,5 +1,6 @@
 #include "io/case_config.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -334,6 +335,17 @@ void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                                   {0.0, 1.0, true, false, "a number in range (0, 1]", ""}, 0.125);
   c.max_steps = r.get_integer(t, "time", "max_steps", 0, 1000000000000L, 0);
   c.reorder_every = r.get_integer(t, "time", "reorder_every", 1, 1000000, 20);
+  const std::string scheme = r.get_choice(
+      t, "time", "scheme", {"predictor_corrector", "position_verlet"}, "predictor_corrector");
+  c.stop_at_rebound = r.get_choice(t, "time", "stop_at", {"end", "rebound"}, "end") == "rebound";
+  if (scheme == "position_verlet") {
+    c.scheme = TimeScheme::position_verlet;
+    if (c.stage != StageKind::bubble || c.density != DensityModel::summation)
+      r.fail(static_cast<const YAML::Node&>(t)["scheme"], "time.scheme",
+             "position_verlet needs stage: bubble and physics.density: summation (the density "
+             "then follows from the positions; the continuity density needs the "
+             "predictor_corrector)");
+  }
 }
 
 void read_decomposition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -357,6 +369,28 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.dam_front = r.get_bool(o, "output", "dam_front", false);
   if (c.stage == StageKind::shock) c.energy_csv = r.get_bool(o, "output", "energy", true);
   c.bubble = r.get_bool(o, "output", "bubble", c.has_gas());
+  if (c.stop_at_rebound && !c.bubble)
+    r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",
+           "rebound follows the gas volume of bubble.csv: the case needs a gas and "
+           "output.bubble: true");
+  if (!r.has(o, "bubble_symmetry")) return;
+  const YAML::Node list = r.get_sequence(o, "output", "bubble_symmetry");
+  for (const YAML::Node& item : list) {
+    std::string face = item.IsScalar() ? item.Scalar() : "";
+    int k = -1;
+    for (int d = 0; d < c.dimension; ++d)
+      for (int s = 0; s < 2; ++s)
+        if (face == std::string(kAxes[d]) + (s == 0 ? "_lo" : "_hi")) k = 2 * d + s;
+    if (k < 0)
+      r.fail(item, "output.bubble_symmetry",
+             "expected a list of domain faces (x_lo, x_hi, y_lo, ...), got '" + face + "'");
+    if (c.walls[k] == WallType::none)
+      r.fail(item, "output.bubble_symmetry",
+             face + " is open (walls: none); a symmetry plane is a mirror wall");
+    if (std::find(c.bubble_symmetry.begin(), c.bubble_symmetry.end(), k) != c.bubble_symmetry.end())
+      r.fail(item, "output.bubble_symmetry", face + " is listed twice");
+    c.bubble_symmetry.push_back(k);
+  }
 }
 
 /// The keys `transition:` and `charge:` share: depth, tolerance, k1, rmax (the sizing),
@@ -368,12 +402,11 @@ void read_criterion(YamlReader& r, YAML::Node& map, const std::string& path, Tra
   tc.tolerance = r.get_number(map, path, "tolerance",
                               {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
   tc.k1 = r.get_number(map, path, "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
-  const std::string rm = r.get_choice(
-      map, path, "rmax", {"keller_miksis", "rayleigh_plesset", "empirical", "mean"},
-      "keller_miksis");
+  const std::string rm =
+      r.get_choice(map, path, "rmax", {"keller_miksis", "rayleigh_plesset", "empirical", "mean"},
+                   "keller_miksis");
   tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : rm == "empirical" ? 2 : 3;
-  tc.water_sound_speed =
-      r.get_number(map, path, "water_sound_speed", positive("m/s"), 1500.0);
+  tc.water_sound_speed = r.get_number(map, path, "water_sound_speed", positive("m/s"), 1500.0);
   tc.atmospheric_pressure =
       r.get_number(map, path, "atmospheric_pressure", non_negative("Pa"), 101325.0);
   tc.gravity = r.get_number(map, path, "gravity", non_negative("m/s^2"), 9.81);

@@ -25,6 +25,9 @@ enum class DensityModel { summation, continuity };
 enum class ViscosityModel { none, hu_adams, monaghan };
 enum class InitialPressure { zero, hydrostatic };
 enum class StageKind { bubble, shock };
+/// Bubble-stage time integration: the thesis's modified predictor-corrector (2.34-2.35, two
+/// force evaluations per step) or position Verlet (drift-kick-drift, one evaluation per step).
+enum class TimeScheme { predictor_corrector, position_verlet };
 enum class EosType { tait, jwl, mie_gruneisen, polynomial, polytropic };
 enum class DetonationMode { programmed, instantaneous };
 enum class OrbWeights { neighbours, uniform };
@@ -138,6 +141,8 @@ struct CaseConfig {
   double viscous_factor = 0.125;  ///< viscous: V rho h^2/eta (2.36)
   long max_steps = 0;             ///< 0: unlimited
   long reorder_every = 20;        ///< steps between cache reorderings of the particles
+  TimeScheme scheme = TimeScheme::predictor_corrector;  ///< bubble stage only
+  bool stop_at_rebound = false;  ///< time.stop_at: rebound (the second bubble-volume maximum)
 
   OrbWeights orb_weights = OrbWeights::neighbours;  ///< what a particle weighs in the ORB cut
   double rebalance_threshold = 1.1;  ///< re-cut the ORB boxes when max/mean load exceeds it
@@ -151,6 +156,9 @@ struct CaseConfig {
   TransitionConfig transition;
   ChargeConfig charge;  ///< bubble stage: the charge whose shock stage sizes the bubble
   bool bubble = false;  ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
+  /// Mirror walls that are symmetry planes of the bubble (face indices as in `walls`):
+  /// bubble.csv describes the whole, mirrored bubble.
+  std::vector<int> bubble_symmetry;
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -38,6 +39,7 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"time", f, &m.t},
           {"step", i, &m.step},
           {"first_dt", f, &m.first_dt},
+          {"next_dt", f, &m.next_dt},
           {"evaluations", u, &m.evaluations},
           {"neighbour_visits", u, &m.neighbour_visits},
           {"wall_putbacks", u, &m.wall_putbacks},
@@ -199,7 +201,9 @@ CheckpointMeta read_meta(hid_t file, const Where& w) {
   if (m.format < 1 || m.format > kCheckpointFormat)
     throw std::runtime_error("checkpoint format " + std::to_string(m.format) +
                              "; this uwx reads format 1 to " + std::to_string(kCheckpointFormat));
-  for (const Scalar& s : scalars(m)) read_attribute(file, w, s.name, s.type, s.value);
+  for (const Scalar& s : scalars(m))
+    if (m.format >= 2 || std::string_view(s.name) != "next_dt")
+      read_attribute(file, w, s.name, s.type, s.value);
   m.config_yaml = read_text(file, w, "config_yaml");
   m.xdmf_series = read_text(file, w, "xdmf_series");
   return m;

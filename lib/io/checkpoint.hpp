@@ -20,7 +20,8 @@
 namespace uwx {
 
 /// Version of the file layout; read_checkpoint refuses files of a later version.
-inline constexpr std::int64_t kCheckpointFormat = 1;
+/// 2: adds `next_dt` (format-1 files read as next_dt = 0).
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 /// A checkpoint that is missing, unreadable, corrupt or of another kind: bad input (exit code 2).
 /// The message names the file.
@@ -39,6 +40,7 @@ struct CheckpointMeta {
   double t = 0.0;         ///< simulated time [s]
   std::int64_t step = 0;  ///< steps taken
   double first_dt = 0.0;  ///< dt of the first step (the dt-collapse guard compares with it)
+  double next_dt = 0.0;   ///< position Verlet: dt of the next step (0: none; format >= 2)
   std::uint64_t evaluations = 0, neighbour_visits = 0, wall_putbacks = 0, migrated = 0,
                 rebalances = 0;  ///< counters, summed over the ranks where they differ
 

@@ -1,7 +1,9 @@
 #include "io/csv.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -111,6 +113,46 @@ void CsvWriter::write_line(const std::string& line) {
       std::fflush(file_.get()) != 0)
     throw std::runtime_error("CsvWriter: cannot write to '" + path_ + "': " + std::strerror(errno));
   bytes_ += line.size() + 1;
+}
+
+std::vector<std::pair<double, double>> read_csv_columns(const std::string& path, int a, int b,
+                                                        MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::vector<double> flat;
+  int ok = 1;
+  if (rank == 0) {
+    std::ifstream in(path);
+    std::string line;
+    ok = in && std::getline(in, line) ? 1 : 0;  // the header
+    while (ok && std::getline(in, line)) {
+      std::vector<double> cells;
+      std::size_t from = 0;
+      while (from <= line.size()) {
+        const std::size_t to = std::min(line.find(',', from), line.size());
+        double x = 0.0;
+        const auto r = std::from_chars(line.data() + from, line.data() + to, x);
+        // NaN cells are written as "nan", which from_chars reads too.
+        cells.push_back(r.ec == std::errc() ? x : std::nan(""));
+        from = to + 1;
+      }
+      if (static_cast<int>(cells.size()) <= std::max(a, b)) {
+        ok = 0;
+        break;
+      }
+      flat.push_back(cells[a]);
+      flat.push_back(cells[b]);
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw std::runtime_error("cannot read the table '" + path + "'");
+  unsigned long n = flat.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, 0, comm);
+  flat.resize(n);
+  MPI_Bcast(flat.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm);
+  std::vector<std::pair<double, double>> rows;
+  for (std::size_t k = 0; k + 1 < flat.size(); k += 2) rows.emplace_back(flat[k], flat[k + 1]);
+  return rows;
 }
 
 void write_csv(const std::string& path, const std::vector<std::string>& columns,

@@ -146,13 +146,16 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
 
 template <int D, class Kernel>
 StageState BubbleStage<D, Kernel>::save_state() const {
-  return collect_stage_state(t_, step_, first_dt_, counters_, comm_);
+  StageState s = collect_stage_state(t_, step_, first_dt_, counters_, comm_);
+  s.next_dt = next_dt_;
+  return s;
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
   restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
                 comm_);
+  next_dt_ = state.next_dt;
   eval_t_ = t_;
 }
 
@@ -400,6 +403,12 @@ template <int D, class Kernel>
 double BubbleStage<D, Kernel>::step() {
   rebalance_if_needed();
   if (step_ % cfg_.reorder_every == 0) reorder();
+  return cfg_.scheme == TimeScheme::position_verlet ? step_position_verlet()
+                                                    : step_predictor_corrector();
+}
+
+template <int D, class Kernel>
+double BubbleStage<D, Kernel>::step_predictor_corrector() {
   const bool cont = cfg_.density == DensityModel::continuity;
   eval_t_ = t_;
   evaluate();  // density, pressure and a^n at x^n
@@ -414,6 +423,41 @@ double BubbleStage<D, Kernel>::step() {
   evaluate();                                              // at x^{n+1/2}
   advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
   counters_.wall_putbacks += walls_.enforce(ps_);
+  t_ += dt;
+  ++step_;
+  check_state();
+  return dt;
+}
+
+template <int D, class Kernel>
+double BubbleStage<D, Kernel>::step_position_verlet() {
+  // Drift-kick-drift (position Verlet, Hairer, Lubich & Wanner 2003 eq. I.1.17 with the roles of
+  // x and v as there): x* = x^n + dt/2 v^n, v^{n+1} = v^n + dt a(x*, v^n),
+  // x^{n+1} = x* + dt/2 v^{n+1}. One evaluation per step; the summation density follows x*;
+  // the viscous terms see v^n (first order in them only). dt comes from the last evaluation's
+  // c, |a| and the current |u|; the first step (and a restart from a format-1 checkpoint)
+  // evaluates at x^n for it.
+  if (!(next_dt_ > 0)) {
+    eval_t_ = t_;
+    evaluate();
+    next_dt_ = compute_dt().dt();
+  }
+  const double dt = next_dt_;
+  if (step_ == 0) first_dt_ = dt;
+  if (!(dt >= 1e-4 * first_dt_)) throw_dt_collapse(dt);
+  start_.save(ps_);
+  const std::size_t n = ps_.n_owned;
+  for (std::size_t i = 0; i < n; ++i) ps_.x[i] += (0.5 * dt) * ps_.v[i];
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  eval_t_ = t_ + 0.5 * dt;
+  evaluate();  // at x*
+  for (std::size_t i = 0; i < n; ++i) {
+    ps_.v[i] += dt * acc_[i];
+    ps_.x[i] += (0.5 * dt) * ps_.v[i];
+  }
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  dt_limits_ = compute_dt();
+  next_dt_ = dt_limits_.dt();
   t_ += dt;
   ++step_;
   check_state();

@@ -42,7 +42,8 @@ class BubbleStage {
   /// follow are bitwise those the saved run would have taken, on any number of ranks.
   void restore_state(ParticleSet<D> owned, const StageState& state);
 
-  /// One modified predictor-corrector step; returns the dt taken.
+  /// One step of time.scheme (the modified predictor-corrector by default, or position
+  /// Verlet); returns the dt taken.
   double step();
 
   /// Evaluate density, pressure and accelerations at the current positions (public for tests).
@@ -84,6 +85,8 @@ class BubbleStage {
   void force_pass_impl();
   void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
   DtLimits compute_dt() const;
+  double step_predictor_corrector();
+  double step_position_verlet();
   void reorder();
   void rebalance_if_needed();
   void check_state() const;
@@ -115,6 +118,7 @@ class BubbleStage {
   double t_ = 0.0;
   double eval_t_ = 0.0;  ///< time of the state of the last evaluation
   double first_dt_ = 0.0;
+  double next_dt_ = 0.0;  ///< position Verlet: dt for the next step, from the last evaluation
   long step_ = 0;
   DtLimits dt_limits_;
   StageCounters counters_;

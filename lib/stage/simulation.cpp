@@ -14,6 +14,7 @@
 #include "diag/bubble.hpp"
 #include "diag/dam_front.hpp"
 #include "diag/gas_state.hpp"
+#include "diag/rebound.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "io/csv.hpp"
@@ -85,6 +86,7 @@ StageState stage_state(const CheckpointMeta& m) {
   s.t = m.t;
   s.step = m.step;
   s.first_dt = m.first_dt;
+  s.next_dt = m.next_dt;
   s.counters = {m.evaluations, m.neighbour_visits, m.wall_putbacks, m.migrated, m.rebalances};
   return s;
 }
@@ -97,6 +99,7 @@ CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const Ca
   m.t = st.t;
   m.step = st.step;
   m.first_dt = st.first_dt;
+  m.next_dt = st.next_dt;
   m.evaluations = st.counters.evaluations;
   m.neighbour_visits = st.counters.neighbour_visits;
   m.wall_putbacks = st.counters.wall_putbacks;
@@ -167,6 +170,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
                                                "total", "drift"}
                     : std::vector<std::string>{"t", "front", "height"};
   std::unique_ptr<CsvWriter> bubble_csv;
+  ReboundWatch rebound;  // time.stop_at: rebound
   const std::string bubble_path = (out / "bubble.csv").string();
   std::vector<std::string> bubble_columns{"t", "volume", "radius_equiv", "x_c"};
   if (D > 1) bubble_columns.push_back("y_c");
@@ -214,6 +218,8 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (cfg.bubble)
       bubble_csv = std::make_unique<CsvWriter>(
           CsvWriter::append(bubble_path, bubble_columns, comm, ck.meta.bubble_csv_bytes));
+    if (cfg.stop_at_rebound)  // the volumes so far (t, volume: the first two columns)
+      for (const auto& [t, v] : read_csv_columns(bubble_path, 0, 1, comm)) rebound.feed(t, v);
   } else {
     stage.init_particles();
     stage.evaluate();  // pressure and density of the initial state, for the first output
@@ -258,6 +264,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   // The colour field of bubble.csv is smoothed at h = 2 dx: the SPH h = 1.2 dx leaves ripples of
   // the particle lattice in the 0.5 contour that add about 1 % to its length.
   const K colour_kernel(2.0 * cfg.spacing);
+  std::vector<MirrorPlane> bubble_planes;  // output.bubble_symmetry: faces -> planes
+  for (const int face : cfg.bubble_symmetry)
+    bubble_planes.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
   auto write_diagnostics = [&]() {
     if (transition_csv) transition_csv->row(watch->row());
     if (gauges_csv) {
@@ -281,12 +290,13 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (bubble_csv) {
       // Colour-field grid at half the particle spacing.
       const BubbleMetrics b =
-          measure_bubble(stage.particles(), colour_kernel, 0.5 * cfg.spacing, comm);
+          measure_bubble(stage.particles(), colour_kernel, 0.5 * cfg.spacing, comm, bubble_planes);
       std::vector<double> row{stage.time(), b.volume, b.radius_equiv};
       for (int d = 0; d < D; ++d) row.push_back(b.centroid[d]);
       for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) row.push_back(x);
       row.push_back(measure_gas<D>(stage.particles(), comm).mean_pressure);  // collective
       bubble_csv->row(row);
+      if (cfg.stop_at_rebound) rebound.feed(stage.time(), b.volume);
     }
   };
   std::string checkpoint = opt.restart_file;
@@ -343,6 +353,15 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (flags[0] || flags[1] || every) write_ckpt();
     if (flags[0]) {
       stopped = true;
+      break;
+    }
+    if (rebound.done()) {
+      const ReboundWatch::Point& lo = rebound.minimum();
+      const ReboundWatch::Point& hi = rebound.rebound_maximum();
+      log_line(comm, strfmt("uwx: step %ld: the bubble has passed its second volume maximum "
+                            "(minimum %.5g m^3 at t = %.5g s, maximum %.5g m^3 at t = %.5g s); "
+                            "the run ends (time.stop_at: rebound)",
+                            stage.steps(), lo.v, lo.t, hi.v, hi.t));
       break;
     }
     if (transition) {

@@ -49,6 +49,7 @@ struct StageState {
   double t = 0.0;
   long step = 0;
   double first_dt = 0.0;   ///< dt of the first step: the dt-collapse guard compares with it
+  double next_dt = 0.0;    ///< position Verlet: the dt of the next step (0: evaluate for it)
   StageCounters counters;  ///< totals over the ranks (evaluations, rebalances: per rank, equal)
 };
 

@@ -219,6 +219,22 @@ uwx_bad_input(negative_spacing
 uwx_bad_input(cfl_out_of_range
   EDIT "cfl: 0.25" "cfl: 5"
   EXPECT "case.yaml:19: time.cfl: expected a number in range (0, 2], got 5")
+uwx_bad_input(position_verlet_with_continuity_density
+  EDIT "cfl: 0.25" "cfl: 0.25\n  scheme: position_verlet"
+  EXPECT "case.yaml:20: time.scheme: position_verlet needs stage: bubble and physics.density: summation")
+uwx_bad_input(stop_at_rebound_without_gas
+  EDIT "cfl: 0.25" "cfl: 0.25\n  stop_at: rebound"
+  EXPECT "case.yaml:20: time.stop_at: rebound follows the gas volume of bubble.csv")
+uwx_bad_input(bubble_symmetry_unknown_face
+  EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_symmetry: [x_lo, w_hi]"
+  EXPECT "case.yaml:22: output.bubble_symmetry: expected a list of domain faces" "got 'w_hi'")
+uwx_bad_input(bubble_symmetry_open_face
+  EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_symmetry: [y_hi]"
+  EDIT "  lo: [0.0, 0.0]\n" "  lo: [0.0, 0.0]\n  walls: {y_hi: none}\n"
+  EXPECT "output.bubble_symmetry: y_hi is open (walls: none)")
+uwx_bad_input(unknown_time_scheme
+  EDIT "cfl: 0.25" "cfl: 0.25\n  scheme: euler"
+  EXPECT "case.yaml:20: time.scheme:" "predictor_corrector" "position_verlet")
 uwx_bad_input(wrong_list_length
   EDIT "  lo: [0.0, 0.0]\n" "  lo: [0.0, 0.0, 0.0]\n"
   EXPECT "case.yaml:4: domain.lo: expected a list of 2 numbers (one per dimension), got a list of 3")

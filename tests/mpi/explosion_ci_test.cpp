@@ -58,6 +58,11 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   std::vector<double> t, v;
   read_volume((dir / "out/bubble.csv").string(), t, v);
   ASSERT_GT(t.size(), 10u);
+  // bubble.csv describes the whole bubble (output.bubble_symmetry: the quarter and its three
+  // mirror images): its first volume is the sphere of Rmax, to the lattice's resolution
+  // (3 particles across the radius), not a quarter of it.
+  const double sphere = 4.0 / 3.0 * M_PI * std::pow(b.r_max_used, 3);
+  EXPECT_NEAR(v[0] / sphere, 1.0, 0.25);
   std::size_t k_min = 0;
   for (std::size_t k = 1; k < v.size(); ++k)
     if (v[k] < v[k_min]) k_min = k;

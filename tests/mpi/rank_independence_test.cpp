@@ -193,6 +193,13 @@ TEST(RankIndependence, TwoPhaseBubbleBitwise) {
   expect_rank_independent<2, BubbleStage<2, GaussianKernel<2>>>(kCaseBubble, 200);
 }
 
+TEST(RankIndependence, TwoPhaseBubblePositionVerletBitwise) {
+  std::string text = kCaseBubble;
+  const std::string from = "time: {end: 1.0}";
+  text.replace(text.find(from), from.size(), "time: {end: 1.0, scheme: position_verlet}");
+  expect_rank_independent<2, BubbleStage<2, GaussianKernel<2>>>(text.c_str(), 200);
+}
+
 TEST(RankIndependence, ShockSphere3DBitwise) {
   // 60 steps (t = 25 us): the charge has burnt and the shock has crossed the rank cuts.
   expect_rank_independent<3, ShockStage<3, GaussianKernel<3>>>(kShockSphere3D, 60);

@@ -132,6 +132,7 @@ Result<D> run_fresh(const CaseConfig& cfg, long steps, MPI_Comm comm, long k = -
       m.t = st.t;
       m.step = st.step;
       m.first_dt = st.first_dt;
+      m.next_dt = st.next_dt;
       m.config_yaml = cfg.resolved_yaml;
       write_checkpoint<D>(checkpoint, stage.particles(), m, comm);
     }
@@ -151,6 +152,7 @@ Result<D> run_restarted(const CaseConfig& cfg, const std::string& checkpoint, lo
   st.t = ck.meta.t;
   st.step = ck.meta.step;
   st.first_dt = ck.meta.first_dt;
+  st.next_dt = ck.meta.next_dt;
   BubbleStage<D, K> stage(cfg, comm);
   stage.restore_state(std::move(ck.particles), st);
   while (stage.steps() < until) stage.step();
@@ -164,6 +166,7 @@ std::size_t compare(const Result<D>& ref, const Result<D>& got, const char* what
   EXPECT_EQ(got.state.t, ref.state.t) << what;  // bitwise
   EXPECT_EQ(got.state.step, ref.state.step) << what;
   EXPECT_EQ(got.state.first_dt, ref.state.first_dt) << what;
+  EXPECT_EQ(got.state.next_dt, ref.state.next_dt) << what;
   std::size_t differ = 0;
   for (std::size_t k = 0; k < std::min(ref.particles.size(), got.particles.size()); ++k)
     differ += std::memcmp(&ref.particles[k], &got.particles[k], sizeof(PackedParticle<D>)) != 0;
@@ -234,6 +237,24 @@ TEST(Restart, DamBreak2DBitwise) {
 
 TEST(Restart, DamBreak2DSummationHuAdamsBitwise) {
   expect_bitwise_restart<2, WendlandC2Kernel<2>>(kCase2DSummation, 200, 77);
+}
+
+namespace {
+
+/// The case with `time.scheme: position_verlet` (one evaluation per step; the next step's dt
+/// travels in the checkpoint).
+std::string position_verlet(const char* text) {
+  std::string s = text;
+  const std::string from = "time: {end: 1.0}";
+  s.replace(s.find(from), from.size(), "time: {end: 1.0, scheme: position_verlet}");
+  return s;
+}
+
+}  // namespace
+
+TEST(Restart, DamBreak2DSummationPositionVerletBitwise) {
+  expect_bitwise_restart<2, WendlandC2Kernel<2>>(position_verlet(kCase2DSummation).c_str(), 200,
+                                                 77);
 }
 
 TEST(Restart, Box3DRebalancingBitwise) {

@@ -66,4 +66,37 @@ TEST(BubbleMetrics, EllipseCircularity) {
   std::printf("ellipse 2:1: circularity %.5f (exact %.5f)\n", m.circularity, expected);
 }
 
+TEST(BubbleMetrics, MirrorImagesGiveTheWholeBubble) {
+  // The left half of a lattice disc (x < 0.5) and its image across x = 0.5: the whole disc's
+  // area, centroid, circularity; and a quarter (also y < 0.7) across both planes.
+  const double r = 0.25, dx = 0.01;
+  const BubbleMetrics whole = lattice_ellipse(r, r, dx);
+  for (const bool quarter : {false, true}) {
+    std::vector<Vec<2>> x, v;
+    std::vector<double> vol;
+    for (int j = -200; j <= 200; ++j)
+      for (int i = -200; i <= 200; ++i) {
+        const Vec<2> p(0.5 + (i + 0.5) * dx, 0.7 + (j + 0.5) * dx);
+        const double u = (p[0] - 0.5) / r, w = (p[1] - 0.7) / r;
+        if (u * u + w * w >= 1.0 || p[0] > 0.5 || (quarter && p[1] > 0.7)) continue;
+        x.push_back(p);
+        v.push_back(Vec<2>(0.3, 0.1));
+        vol.push_back(dx * dx);
+      }
+    std::vector<MirrorPlane> planes{{0, 0.5}};
+    if (quarter) planes.push_back({1, 0.7});
+    add_mirror_images<2>(x, v, vol, planes);
+    const BubbleMetrics m = bubble_metrics<2>(x, v, vol, GaussianKernel<2>(2.0 * dx), 0.5 * dx);
+    EXPECT_NEAR(m.volume, whole.volume, 1e-12) << quarter;
+    EXPECT_NEAR(m.radius_equiv, whole.radius_equiv, 1e-12);
+    EXPECT_NEAR(m.centroid[0], 0.5, 1e-12);
+    EXPECT_NEAR(m.centroid[1], 0.7, 1e-12);
+    EXPECT_NEAR(m.circularity, whole.circularity, 1e-9);
+    EXPECT_NEAR(m.top, whole.top, 1e-12);
+    EXPECT_NEAR(m.bottom, whole.bottom, 1e-12);
+    // Mirrored across y too, the rise velocities cancel; across x only, they add.
+    EXPECT_NEAR(m.rise_velocity, quarter ? 0.0 : 0.1, 1e-12);
+  }
+}
+
 }  // namespace uwx
