@@ -1,12 +1,12 @@
 # The whole explosion for 35 g of TNT at 3.5 m depth (thesis Fig. 3.23, §3.5): inputs/tnt55g.yaml
 # with another charge; the shock stage goes to <out>/tnt35g_shock.yaml, the transition sizes
-# the bubble, the bubble stage runs in the thesis's 3.0 x 7.0 x 3.0 m tank (docs/validation.md
-# "Bubble pulsation").
+# the bubble, the bubble stage runs in one quarter of the thesis's 3.0 x 7.0 x 3.0 m tank, as
+# there, to the end of the first rebound (docs/validation.md "Bubble pulsation").
 case: tnt35g
 dimension: 3
 domain:
   lo: [0.0, 0.0, 0.0]
-  hi: [3.0, 7.25, 3.0]
+  hi: [1.5, 7.25, 1.5]
   walls: {x_lo: free_slip, x_hi: free_slip, y_lo: free_slip, y_hi: free_slip,
           z_lo: free_slip, z_hi: free_slip}
 particles:
@@ -33,8 +33,8 @@ materials:
     gamma: 7
     background_pressure: 101325
 fill:
-  - {material: water, lo: [0.0, 0.0, 0.0], hi: [3.0, 7.0, 3.0]}
-  - {material: ambient, lo: [0.0, 7.0, 0.0], hi: [3.0, 7.25, 3.0]}
+  - {material: water, lo: [0.0, 0.0, 0.0], hi: [1.5, 7.0, 1.5]}
+  - {material: ambient, lo: [0.0, 7.0, 0.0], hi: [1.5, 7.25, 1.5]}
 physics:
   gravity: [0.0, -9.81, 0.0]
   density: summation
@@ -46,8 +46,11 @@ charge:
   centre: [1.5, 3.5, 1.5]
   gas: gas
 time:
-  end: 0.1
+  end: 0.2                  # s of bubble time; the run stops at the end of the first rebound
+  scheme: position_verlet   # one force evaluation a step (docs/theory.md "Time integration")
+  stop_at: rebound          # the second volume maximum
 output:
   interval: 0.005
   diagnostics_interval: 0.0005
   bubble: true
+  bubble_symmetry: [x_hi, z_hi]   # the whole bubble in bubble.csv

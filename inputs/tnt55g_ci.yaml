@@ -8,7 +8,8 @@
 # pressure, and 3.5 m up to the free surface (soft layer, P_atm) and down to a rigid bottom.
 # The thesis's 3.0 x 7.0 x 3.0 m tank (inputs/tnt55g.yaml) confines the bubble: its walls 1.5 m
 # from the centre lengthen the period (docs/validation.md "Bubble pulsation").
-# dx = 0.1875 m: about 3 particles across the bubble radius; to the first minimum.
+# dx = 0.1875 m: about 3 particles across the bubble radius; to the first minimum. Position
+# Verlet, as the headline case.
 case: tnt55g_ci
 dimension: 3
 domain:
@@ -56,7 +57,9 @@ charge:
   gas: gas
 time:
   end: 0.08
+  scheme: position_verlet   # one force evaluation a step, as inputs/tnt55g.yaml
 output:
   interval: 0.02
   diagnostics_interval: 0.0005
   bubble: true
+  bubble_symmetry: [x_lo, z_lo]   # the whole bubble in bubble.csv

@@ -1,23 +1,11 @@
-# The whole explosion (issue 7; thesis §3.5, Table 3.4; docs/validation.md "Bubble pulsation,
-# 55 g TNT"): 55 g of TNT at 3.5 m depth. uwx first runs the charge's shock stage in 1D
-# spherical symmetry (written to <out>/tnt55g_shock.yaml) until the transition criterion fires
-# (thesis §2.6), sizes the bubble (Rayleigh-Plesset and the empirical Rmax, their mean), then
-# runs this bubble stage: the bubble of radius Rmax at rest at (1.5, 3.5, 1.5), its gas at
-# P(Rmax) (thesis eq. 2.43), in water at rest, hydrostatic, 3.5 m below the free surface.
-# Domain: the thesis's 3.0 x 7.0 x 3.0 m of water, 60 x 140 x 60 = 504,000 particles
-# (dx = 0.05 m), and above it a 0.25 m layer of "ambient" soft water (c = 10 m/s, at P_atm) under
-# a lid: a pressure-release boundary that stands for the free surface (a free surface itself
-# needs the continuity density, which the two-phase solver does not use; the soft layer's
-# impedance is 1/150 of the water's) and lets the weakly compressible water expand as the
-# bubble grows (docs/validation.md "Bubble collapse").
-# Water: modified Tait (2.42) with P_atm, c0 = 1500 m/s (>= 10x the collapse's wall speed,
-# 132 m/s in Rayleigh-Plesset); gas: the polytropic law p = P(Rmax) (rho/rho0)^1.25 (DESIGN.md
-# §4), density 10 kg/m^3 (the thesis's 1 gives a noisy radius: docs/validation.md "Bubble
-# collapse"). Viscosity: Monaghan alpha = 0.02 as in the validated collapse case (the thesis's
-# Re = 1000 viscosity is far smaller than it); no interface force (it scales with the absolute
-# pressure, 136 kPa here). Runs to t = 0.1 s of bubble time, past the first rebound.
-# CI-sized: inputs/tnt55g_ci.yaml; other charges: inputs/tnt10g.yaml, inputs/tnt35g.yaml.
-case: tnt55g
+# The whole explosion in the thesis's full tank (issue 7; thesis §3.5, Table 3.4): 55 g of TNT
+# at 3.5 m depth, the 3.0 x 7.0 x 3.0 m of water as 60 x 140 x 60 = 504,000 particles. The same
+# run as inputs/tnt55g.yaml, which models one quarter of this tank (the tank is symmetric about
+# the planes x = 1.5 and z = 1.5 through the charge, and a mirror wall there is that symmetry)
+# at the same spacing; see that file for the set-up. This file is the literal thesis set-up, for
+# checking the quarter against it (docs/validation.md "Bubble pulsation": the two agree) and for
+# runs where the symmetry may break.
+case: tnt55g_full
 dimension: 3
 domain:
   lo: [0.0, 0.0, 0.0]
@@ -61,7 +49,9 @@ charge:
   centre: [1.5, 3.5, 1.5]
   gas: gas
 time:
-  end: 0.1
+  end: 0.2                  # s of bubble time; the run stops at the end of the first rebound
+  scheme: position_verlet   # one force evaluation a step (docs/theory.md "Time integration")
+  stop_at: rebound          # the second volume maximum
 output:
   interval: 0.005
   diagnostics_interval: 0.0005

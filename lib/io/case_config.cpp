@@ -246,6 +246,21 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
         r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
                std::string("the block is thinner than one particle spacing (") + fmt_g(c.spacing) +
                    " m) along " + kAxes[d]);
+      // The last lattice site sits at lo + (n - 1/2) dx, half a spacing from hi when the extent
+      // is a whole number of spacings. A half-integer extent puts it on the wall (its own mirror
+      // image) or, rounded down, a whole spacing away (a gap of two between it and its image);
+      // against a symmetry plane either breaks the symmetry (a 1.5 m quarter tank at
+      // dx = 3/45 m, say). Other fractions leave a gap of less than a spacing, as before.
+      const double cells = (fc.hi[d] - fc.lo[d]) / c.spacing;
+      const double last = fc.lo[d] + (static_cast<double>(std::llround(cells)) - 0.5) * c.spacing;
+      const double gap = (c.hi[d] - last) / c.spacing;
+      const bool on_wall = std::abs(fc.hi[d] - c.hi[d]) < 1e-6 * c.spacing;
+      if (on_wall && c.walls[2 * d + 1] != WallType::none && (gap < 1e-3 || gap > 1.0 - 1e-3))
+        r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
+               std::string("puts its last particle along ") + kAxes[d] + " " + fmt_g(gap) +
+                   " spacings from the mirror wall " + kAxes[d] + "_hi instead of 1/2 (the extent, " +
+                   fmt_g(fc.hi[d] - fc.lo[d]) + " m, is " + fmt_g(cells) + " spacings of " +
+                   fmt_g(c.spacing) + " m): make it a whole number of spacings");
     }
     for (std::size_t k = 0; k < c.fill.size(); ++k) {
       if (c.fill[k].shape != FillShape::block) continue;

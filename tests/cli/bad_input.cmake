@@ -232,6 +232,10 @@ uwx_bad_input(bubble_symmetry_open_face
   EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_symmetry: [y_hi]"
   EDIT "  lo: [0.0, 0.0]\n" "  lo: [0.0, 0.0]\n  walls: {y_hi: none}\n"
   EXPECT "output.bubble_symmetry: y_hi is open (walls: none)")
+uwx_bad_input(fill_site_on_mirror_wall
+  EDIT "spacing: 0.05" "spacing: 0.08"
+  EDIT "hi: [0.5, 0.5]}" "hi: [1.0, 0.5]}"
+  EXPECT "case.yaml:14: fill[0].hi: puts its last particle along x 0 spacings from the mirror wall x_hi instead of 1/2 (the extent, 1 m, is 12.5 spacings of 0.08 m)")
 uwx_bad_input(unknown_time_scheme
   EDIT "cfl: 0.25" "cfl: 0.25\n  scheme: euler"
   EXPECT "case.yaml:20: time.scheme:" "predictor_corrector" "position_verlet")
