@@ -34,7 +34,7 @@ def main(out, runs):
     ax.axhline(j["Rmax_empirical"], color="k", ls="-.", lw=0.6,
                label=f"empirical Rmax {j['Rmax_empirical']:.3f} m")
     ax.set_xlabel("time since the detonation [s]")
-    ax.set_ylabel("equivalent radius [m] (3D: (3V/4π)^(1/3), 2D: (A/π)^(1/2))")
+    ax.set_ylabel("equivalent radius [m]")  # 3D (3V/4π)^(1/3), 2D (A/π)^(1/2)
     ax.set_xlim(0, None)
     ax.set_ylim(0, None)
     ax.grid(alpha=0.3)
