@@ -258,9 +258,10 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       if (on_wall && c.walls[2 * d + 1] != WallType::none && (gap < 1e-3 || gap > 1.0 - 1e-3))
         r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
                std::string("puts its last particle along ") + kAxes[d] + " " + fmt_g(gap) +
-                   " spacings from the mirror wall " + kAxes[d] + "_hi instead of 1/2 (the extent, " +
-                   fmt_g(fc.hi[d] - fc.lo[d]) + " m, is " + fmt_g(cells) + " spacings of " +
-                   fmt_g(c.spacing) + " m): make it a whole number of spacings");
+                   " spacings from the mirror wall " + kAxes[d] +
+                   "_hi instead of 1/2 (the extent, " + fmt_g(fc.hi[d] - fc.lo[d]) + " m, is " +
+                   fmt_g(cells) + " spacings of " + fmt_g(c.spacing) +
+                   " m): make it a whole number of spacings");
     }
     for (std::size_t k = 0; k < c.fill.size(); ++k) {
       if (c.fill[k].shape != FillShape::block) continue;
