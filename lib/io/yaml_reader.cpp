@@ -101,6 +101,19 @@ YamlReader YamlReader::from_string(const std::string& text, const std::string& n
   return r;
 }
 
+namespace {
+// The index k of "--set list.k.key=..." (or list[k]), checked against the list's length.
+std::size_t sequence_index(const std::string& part, std::size_t size, const std::string& path) {
+  if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
+    throw ConfigError("--set " + path + ": " + part + " is not a list index (0, 1, ...)");
+  const std::size_t k = std::stoul(part);
+  if (k >= size)
+    throw ConfigError("--set " + path + ": index " + part + " is past the end of a list of " +
+                      std::to_string(size));
+  return k;
+}
+}  // namespace
+
 void YamlReader::set_override(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -112,8 +125,16 @@ void YamlReader::set_override(const std::string& assignment) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError("--set " + path + ": cannot parse value \"" + value + "\": " + e.msg);
   }
+  // "fill[1].hi" and "fill.1.hi" both name the second entry of the list fill.
+  std::string dotted;
+  for (const char ch : path) {
+    if (ch == '[')
+      dotted += '.';
+    else if (ch != ']')
+      dotted += ch;
+  }
   std::vector<std::string> parts;
-  std::stringstream ss(path);
+  std::stringstream ss(dotted);
   for (std::string p; std::getline(ss, p, '.');) {
     if (p.empty()) throw ConfigError("--set " + path + ": empty key in the path");
     parts.push_back(p);
@@ -121,6 +142,13 @@ void YamlReader::set_override(const std::string& assignment) {
   // Walk down, creating maps where needed (an unknown path is then reported by finish()).
   std::vector<YAML::Node> chain{root_};
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    if (chain.back().IsSequence()) {
+      const std::size_t index = sequence_index(parts[k], chain.back().size(), path);
+      chain.push_back(chain.back()[index]);
+      if (!chain.back().IsMap())
+        throw ConfigError("--set " + path + ": entry " + parts[k] + " is not a map");
+      continue;
+    }
     YAML::Node next = chain.back()[parts[k]];
     if (!next.IsDefined() || next.IsNull()) {
       chain.back()[parts[k]] = YAML::Node(YAML::NodeType::Map);
@@ -130,11 +158,22 @@ void YamlReader::set_override(const std::string& assignment) {
       for (std::size_t j = 1; j <= k; ++j) made += "." + parts[j];
       overrides_.insert(made);
     }
-    if (!next.IsMap()) throw ConfigError("--set " + path + ": " + parts[k] + " is not a map");
+    if (!next.IsMap() && !next.IsSequence())
+      throw ConfigError("--set " + path + ": " + parts[k] + " is not a map or a list");
     chain.push_back(next);
   }
-  chain.back()[parts.back()] = parsed;
-  overrides_.insert(path);
+  if (chain.back().IsSequence())
+    chain.back()[sequence_index(parts.back(), chain.back().size(), path)] = parsed;
+  else
+    chain.back()[parts.back()] = parsed;
+  // Errors name the key as the reader spells it: fill[1].hi.
+  std::string spelled;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const bool index =
+        k > 0 && !parts[k].empty() && parts[k].find_first_not_of("0123456789") == std::string::npos;
+    spelled += index ? "[" + parts[k] + "]" : (k ? "." : "") + parts[k];
+  }
+  overrides_.insert(spelled);
 }
 
 std::string YamlReader::location(const YAML::Node& node, const std::string& path) const {

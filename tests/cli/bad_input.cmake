@@ -344,6 +344,14 @@ uwx_bad_input(set_without_value ARGS --set particles.spacing
   EXPECT "--set particles.spacing: expected key.path=value")
 uwx_bad_input(set_unparsable_value ARGS --set "time.end={1"
   EXPECT "--set time.end: cannot parse value")
+uwx_bad_input(set_list_index_past_end ARGS --set "fill[3].hi=[0.4, 0.4]"
+  EXPECT "--set fill[3].hi: index 3 is past the end of a list of 1")
+uwx_bad_input(set_list_index_not_a_number ARGS --set fill.first.hi=1
+  EXPECT "--set fill.first.hi: first is not a list index (0, 1, ...)")
+uwx_bad_input(set_list_entry_unknown_key ARGS --set "fill[0].high=[0.4, 0.4]"
+  EXPECT "--set fill[0].high: unknown key" "known keys here: material, lo, hi")
+uwx_bad_input(set_list_entry_bad_value ARGS --set fill.0.hi=[0.4]
+  EXPECT "--set fill[0].hi: expected")
 uwx_bad_input(set_with_check ARGS --check --set materials.water.density=-1
   EXPECT "--set materials.water.density: expected a positive number in kg/m^3, got -1")
 

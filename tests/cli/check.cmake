@@ -39,6 +39,8 @@ endfunction()
 
 check_run(default_folder)                 # would write out/dam_break_2d under WORK
 check_run(with_output_folder -o "${WORK}/run")
+# A list entry by index (fill[0] and fill.0 alike; the case's own values, so 5,000 sites).
+check_run(set_list_entry --set "fill[0].hi=[0.5, 1.0]" --set "fill.0.lo=[0.0, 0.0]")
 if(failures)
   message(FATAL_ERROR "check: failed:${failures}")
 endif()
