@@ -173,15 +173,20 @@ void BubbleStage<D, Kernel>::density_pass() {
     return;
   }
   // Hu & Adams (2006) number density: sigma_i = sum_j W_ij, V_i = 1/sigma_i (thesis 2.22-2.24).
+  // The neighbours found here are kept for the passes after it (nbr/neighbour_list.hpp).
   const double r2max = kernel_.radius2;
   std::uint64_t visits = 0;
+  nbrs_.reset(n);
   for (const std::uint32_t i : cells_.sorted()) {
     if (i >= n) continue;
     double sigma = 0.0;
-    cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t, const Vec<D>&, double r2) {
+    nbrs_.begin(i);
+    cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t j, const Vec<D>&, double r2) {
       sigma += kernel_.w_r2(r2);
+      nbrs_.add(j);
       ++visits;
     });
+    nbrs_.end(i);
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
   }
@@ -192,7 +197,7 @@ template <int D, class Kernel>
 void BubbleStage<D, Kernel>::colour_gradient_pass() {
   // Adami et al. 2010 eqs. 9 and 13 (phys/surface_tension.hpp); C = 1 in the gas.
   const std::size_t n = ps_.n_owned;
-  const double r2max = kernel_.radius2, threshold = 0.01 / h_;
+  const double threshold = 0.01 / h_;
   std::uint64_t visits = 0;
   grad_c_.assign(n, Vec<D>::Zero());
   normal_.assign(ps_.size(), Vec<D>::Zero());
@@ -202,7 +207,7 @@ void BubbleStage<D, Kernel>::colour_gradient_pass() {
     const double ci = ph_i == static_cast<std::uint8_t>(Phase::gas) ? 1.0 : 0.0;
     const double vol_i2 = ps_.vol[i] * ps_.vol[i], rho_i = ps_.rho[i];
     Vec<D> g = Vec<D>::Zero();
-    cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+    nbrs_.for_each(i, ps_.x, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       if (ps_.phase[j] == ph_i) return;  // Ctilde_ij - C_i = 0
       g += colour_gradient_term<D>(ci, 1.0 - ci, rho_i, ps_.rho[j],
@@ -220,7 +225,8 @@ template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTensio
 void BubbleStage<D, Kernel>::force_pass_impl() {
   const double p_momentum = cfg_.momentum_reference_pressure;  // 0: the thesis's form
   const std::size_t n = ps_.n_owned;
-  const double r2max = kernel_.radius2, h = h_, eps2h2 = eps2h2_;
+  [[maybe_unused]] const double r2max = kernel_.radius2;
+  const double h = h_, eps2h2 = eps2h2_;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
   const double isf = cfg_.interface_sharpness, sigma = sigma_;
   std::uint64_t visits = 0;
@@ -242,7 +248,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
     [[maybe_unused]] double kappa_num = 0.0, kappa_den = 0.0;
     [[maybe_unused]] const bool has_normal = SurfaceTension && normal_[i].squaredNorm() > 0;
     const std::uint64_t visits_before = visits;
-    cells_.for_each_neighbour(x[i], r2max, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+    const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       const double fac = kernel_.fac_r2(r2);
       const double vol_j2 = ps_.vol[j] * ps_.vol[j];
@@ -265,7 +271,12 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
         if (has_normal && normal_[j].squaredNorm() > 0)
           curvature_terms<D>(normal_[i], normal_[j], ps_.vol[j], fac, r2, xij, kappa_num,
                              kappa_den);
-    });
+    };
+    // The summation density's pass has found the neighbours; the continuity density has none.
+    if constexpr (Continuity)
+      cells_.for_each_neighbour(x[i], r2max, pair);
+    else
+      nbrs_.for_each(i, x, pair);
     if constexpr (SurfaceTension)
       if (kappa_den > 0) {
         const double kappa = D * kappa_num / kappa_den;      // Adami et al. 2010 eq. 14

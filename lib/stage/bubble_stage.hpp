@@ -15,6 +15,7 @@
 #include "io/case_config.hpp"
 #include "io/hdf5_writer.hpp"
 #include "nbr/cell_list.hpp"
+#include "nbr/neighbour_list.hpp"
 #include "stage/stage_common.hpp"
 #include "time/dt_control.hpp"
 #include "time/predictor_corrector.hpp"
@@ -107,6 +108,7 @@ class BubbleStage {
 
   ParticleSet<D> ps_;
   CellList<D> cells_;
+  NeighbourList<D> nbrs_;  ///< the summation density pass's neighbours, for the later passes
   std::vector<std::uint32_t> ghost_src_;
   std::vector<std::uint8_t> ghost_axes_;  ///< axes each mirror image was reflected across
   std::vector<Vec<D>> grad_c_;            ///< colour gradient of the owned particles
