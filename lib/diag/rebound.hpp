@@ -5,6 +5,7 @@
 // the volume has fallen `drop` V0 below that maximum, so that the maximum lies in the rows
 // already written. The rebound counts from `rise` V0 above the minimum (a plateau of noise at
 // the minimum is not a maximum).
+#include <cmath>
 #include <limits>
 
 namespace uwx {
@@ -18,6 +19,7 @@ class ReboundWatch {
     if (done_) return true;
     if (!(v0_ > 0)) {
       v0_ = v;
+      t0_ = t;
       min_ = {t, v};
       return false;
     }
@@ -40,11 +42,17 @@ class ReboundWatch {
   const Point& minimum() const { return min_; }
   const Point& rebound_maximum() const { return max_; }
   double initial_volume() const { return v0_; }
+  /// Once the volume is rising from the minimum: when the second maximum would come if the
+  /// pulsation were symmetric about the minimum, t0 + 2 (t_min - t0) (for the progress line's
+  /// ETA; the tank runs reach it 1 % later). NaN before.
+  double expected_rebound_time() const {
+    return rebounding_ ? t0_ + 2.0 * (min_.t - t0_) : std::numeric_limits<double>::quiet_NaN();
+  }
   bool done() const { return done_; }
 
  private:
   double rise_, drop_;
-  double v0_ = 0.0;
+  double v0_ = 0.0, t0_ = 0.0;
   Point min_, max_;
   bool rebounding_ = false, done_ = false;
 };

@@ -1,5 +1,6 @@
 #include "stage/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -376,12 +377,24 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       const double wall = seconds_since(last_progress);
       const double rate = (stage.steps() - last_steps) * static_cast<double>(n) / wall;
       const double sim_rate = (stage.time() - last_t) / wall;
+      // time.stop_at: rebound: at most to time.end until the volume rises from its minimum,
+      // then to where a symmetric pulsation would have its second maximum.
+      std::string eta = format_duration((cfg.t_end - stage.time()) / sim_rate);
+      if (cfg.stop_at_rebound) {
+        const double t_reb = rebound.expected_rebound_time();
+        eta = std::isnan(t_reb)
+                  ? "<= " + eta
+                  : "~" +
+                        format_duration(std::max(0.0, std::min(t_reb, cfg.t_end) - stage.time()) /
+                                        sim_rate) +
+                        " (rebound)";
+      }
       log_line(comm,
                strfmt("%s step %7ld  t = %.6e s  dt = %.3e s (%s)  N = %llu  %.3e particle-steps/s"
                       "  ETA %s",
                       kShock<Stage> ? "[shock] " : "[bubble]", stage.steps(), stage.time(), dt,
                       limiting(stage.last_dt_limits()), static_cast<unsigned long long>(n), rate,
-                      format_duration((cfg.t_end - stage.time()) / sim_rate).c_str()));
+                      eta.c_str()));
       last_progress = Clock::now();
       last_steps = stage.steps();
       last_t = stage.time();

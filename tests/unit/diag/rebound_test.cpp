@@ -30,6 +30,8 @@ TEST(ReboundWatch, FiresPastTheSecondMaximum) {
   EXPECT_GT(fired_at, t_max);
   EXPECT_LT(fired_at, t_max + 0.2);  // 1 % of V0 below the maximum comes soon after it
   EXPECT_NEAR(w.minimum().t, 0.5, 0.05);
+  EXPECT_DOUBLE_EQ(w.expected_rebound_time(), 2.0 * w.minimum().t);
+  EXPECT_NEAR(w.expected_rebound_time(), t_max, 0.1);
   EXPECT_DOUBLE_EQ(w.initial_volume(), 1.0);
   EXPECT_TRUE(w.done());
 }
@@ -42,6 +44,7 @@ TEST(ReboundWatch, DoesNotFireDuringTheCollapseOrAtTheMinimum) {
         w.feed(t, 0.55 + 0.45 * std::cos(2 * std::numbers::pi * t) + 0.004 * std::sin(300 * t)));
   }
   EXPECT_FALSE(w.done());
+  EXPECT_TRUE(std::isnan(w.expected_rebound_time()));  // not rising yet: no estimate
 }
 
 }  // namespace uwx
