@@ -22,7 +22,9 @@
 # collapse"). Viscosity: Monaghan alpha = 0.02 as in the validated collapse case (the thesis's
 # Re = 1000 viscosity is far smaller than it); no interface force (it scales with the absolute
 # pressure, 136 kPa here). Position Verlet: one force evaluation a step instead of the
-# predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time integration").
+# predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time integration"),
+# at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first period to
+# 0.02 % at 30 x 70 x 30 and 48 x 112 x 48).
 # CI-sized: inputs/tnt55g_ci.yaml; other charges: inputs/tnt10g.yaml, inputs/tnt35g.yaml.
 case: tnt55g
 dimension: 3
@@ -70,6 +72,7 @@ charge:
 time:
   end: 0.2                  # s of bubble time; the run stops at the end of the first rebound
   scheme: position_verlet   # one force evaluation a step (docs/theory.md "Time integration")
+  cfl: 0.4                  # the same pulsation as 0.25 to 0.02 % (docs/validation.md)
   stop_at: rebound          # the second volume maximum
 output:
   interval: 0.005
