@@ -81,6 +81,7 @@ physics:
   interface_sharpness: 0.0
 time:
   end: 0.1
+  cfl: 0.25   # 0.4, fine for the explosion runs, blows up here (docs/validation.md "Bubble pulsation")
 output:
   interval: 0.1
   diagnostics_interval: 0.0005

@@ -24,7 +24,8 @@
 # pressure, 136 kPa here). Position Verlet: one force evaluation a step instead of the
 # predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time integration"),
 # at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first period to
-# 0.02 % at 30 x 70 x 30 and 48 x 112 x 48).
+# 0.02 % at 30 x 70 x 30, 48 x 112 x 48 and 60 x 140 x 60; not a general setting: the
+# Rayleigh-field bubble-collapse case is unstable at 0.4).
 # CI-sized: inputs/tnt55g_ci.yaml; other charges: inputs/tnt10g.yaml, inputs/tnt35g.yaml.
 case: tnt55g
 dimension: 3
@@ -72,7 +73,7 @@ charge:
 time:
   end: 0.2                  # s of bubble time; the run stops at the end of the first rebound
   scheme: position_verlet   # one force evaluation a step (docs/theory.md "Time integration")
-  cfl: 0.4                  # the same pulsation as 0.25 to 0.02 % (docs/validation.md)
+  cfl: 0.4                  # checked against 0.25: the same pulsation (docs/validation.md)
   stop_at: rebound          # the second volume maximum
 output:
   interval: 0.005
