@@ -327,11 +327,23 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   long last_steps = first_step;
   double last_t = stage.time();
   const unsigned long long visits0 = stage.counters().neighbour_visits;
-  bool stopped = false;
+  bool stopped = false, mach_warned = false;
   while (stage.time() < cfg.t_end * (1 - 1e-12) &&
          (cfg.max_steps == 0 || stage.steps() < cfg.max_steps)) {
     const double t_before = stage.time();
     const double dt = stage.step();
+    // Weakly compressible SPH holds while |u| << c (Ma <= 0.1 keeps the density within ~1 %,
+    // Monaghan 1994); a bubble stage past Ma 0.3 has usually gone unstable (a time step beyond
+    // the scheme's limit: no NaN, just a gas at hundreds of m/s) or has too low a sound speed.
+    if constexpr (!kShock<Stage>)
+      if (!mach_warned && stage.last_dt_limits().mach > 0.3) {
+        mach_warned = true;
+        log_line(comm, strfmt("uwx: warning: step %ld, t = %.6g s: a particle moves at Mach %.2f "
+                              "of the largest sound speed; weakly compressible SPH needs Mach "
+                              "<= 0.1: if this is not the flow, lower time.cfl (an unstable "
+                              "step) or raise the sound speeds",
+                              stage.steps(), stage.time(), stage.last_dt_limits().mach));
+      }
     const bool transition = watch && watch->check(stage.time(), stage.particles());
     if (transition || stage.time() >= sched.next_diag * (1 - 1e-9)) {
       write_diagnostics();

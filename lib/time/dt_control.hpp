@@ -18,6 +18,7 @@ struct DtLimits {
   double acoustic = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
   double capillary = std::numeric_limits<double>::infinity();  ///< surface tension (below)
+  double mach = 0.0;  ///< |u|max / c_max of the state the limits were taken from
   double dt() const { return std::min({viscous, acoustic, force, capillary}); }
 };
 
@@ -28,6 +29,7 @@ inline DtLimits stable_dt(double h, double c_max, double u_max, double a_max, do
   if (nu_max > 0) l.viscous = f.viscous * h * h / nu_max;
   if (c_max + u_max > 0) l.acoustic = f.cfl * h / (c_max + u_max);
   if (a_max > 0) l.force = f.force * std::sqrt(h / a_max);
+  if (c_max > 0) l.mach = u_max / c_max;
   return l;
 }
 
