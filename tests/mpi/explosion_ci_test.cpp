@@ -3,7 +3,8 @@
 // from the sized bubble, and the first bubble minimum (time from the detonation: t* + the time
 // from R0 to Rmax + the bubble stage's time to its volume minimum) comes within 25 % of the
 // empirical first period T = 2.11 W^(1/3) / (D + 10)^(5/6) (Willis; thesis eq. 2.2) for open
-// water; measured +9.6 % (docs/validation.md "Bubble pulsation").
+// water; measured +2.8 % (docs/validation.md "Bubble pulsation"). The same pipeline at an
+// acoustic Courant number of 0.4 (the explosion inputs' setting) gives the same minimum.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -39,33 +40,47 @@ void read_volume(const std::string& path, std::vector<double>& t, std::vector<do
   }
 }
 
-}  // namespace
+/// Index of the smallest volume.
+std::size_t index_of_minimum(const std::vector<double>& v) {
+  std::size_t k_min = 0;
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (v[k] < v[k_min]) k_min = k;
+  return k_min;
+}
 
-TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) {
-  testing::TempDir dir({"out"});
+/// inputs/tnt55g_ci.yaml with the given --set overrides, run into dir/out; its bubble.csv.
+RunSummary run_ci(const testing::TempDir& dir, const std::vector<std::string>& sets,
+                  std::vector<double>& t, std::vector<double>& v) {
   YamlReader r = YamlReader::from_file(std::string(UWX_SOURCE_DIR) + "/inputs/tnt55g_ci.yaml");
+  for (const std::string& a : sets) r.set_override(a);
   const CaseConfig cfg = read_case(r);
   RunOptions opt;
   opt.out_dir = (dir / "out").string();
   opt.progress = false;
   const RunSummary s = run_case(cfg, opt, MPI_COMM_WORLD);
+  read_volume((dir / "out/bubble.csv").string(), t, v);
+  return s;
+}
+
+}  // namespace
+
+TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) {
+  testing::TempDir dir({"out"});
+  std::vector<double> t, v;
+  const RunSummary s = run_ci(dir, {}, t, v);
   ASSERT_TRUE(s.transition.has_value()) << "the transition did not fire";
   const bubble::BubbleSizing& b = *s.transition;
   EXPECT_NEAR(b.state.w, 0.055, 0.01 * 0.055);  // the shock stage's lattice charge
   EXPECT_TRUE(std::filesystem::exists(dir / "out/transition.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/tnt55g_ci_shock.xmf"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/tnt55g_ci.xmf"));
-  std::vector<double> t, v;
-  read_volume((dir / "out/bubble.csv").string(), t, v);
   ASSERT_GT(t.size(), 10u);
   // bubble.csv describes the whole bubble (output.bubble_symmetry: the quarter and its three
   // mirror images): its first volume is the sphere of Rmax, to the lattice's resolution
   // (3 particles across the radius), not a quarter of it.
   const double sphere = 4.0 / 3.0 * M_PI * std::pow(b.r_max_used, 3);
   EXPECT_NEAR(v[0] / sphere, 1.0, 0.25);
-  std::size_t k_min = 0;
-  for (std::size_t k = 1; k < v.size(); ++k)
-    if (v[k] < v[k_min]) k_min = k;
+  const std::size_t k_min = index_of_minimum(v);
   ASSERT_GT(k_min, 0u);
   ASSERT_LT(k_min + 1, v.size()) << "no minimum before the end of the run";
   // The half period of the model that sized the bubble (rmax: keller_miksis by default).
@@ -79,6 +94,31 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
         b.state.t, b.r_max_used, to_rmax, t[k_min], first_period, empirical,
         100 * (first_period / empirical - 1), std::cbrt(v[k_min] / v[0]));
   EXPECT_NEAR(first_period / empirical, 1.0, 0.25);
+}
+
+// The explosion inputs run at time.cfl 0.4 (docs/validation.md "Bubble pulsation": the tank's
+// first period as at 0.25 to 0.02 %; the Rayleigh-field collapse case is unstable there): the
+// CI pipeline at 0.4 puts the bubble minimum within 0.5 % of its time at 0.25 (measured
+// 0.050545 s against 0.050529 s) and the minimum volume within 1 %; an unstable step moves
+// both by 10 % or more (the collapse case: 12 % in radius within 10 ms).
+TEST(ExplosionCi, CourantNumberFourTenthsGivesTheSameMinimum) {
+  std::vector<double> t25, v25, t40, v40;
+  {
+    testing::TempDir dir({"out"});
+    run_ci(dir, {}, t25, v25);
+  }
+  {
+    testing::TempDir dir({"out"});
+    run_ci(dir, {"time.cfl=0.4"}, t40, v40);
+  }
+  const std::size_t a = index_of_minimum(v25), b = index_of_minimum(v40);
+  ASSERT_GT(a, 0u);
+  ASSERT_GT(b, 0u);
+  if (testing::comm_rank() == 0)
+    std::printf("bubble minimum: cfl 0.25 at %.6f s (V %.5g), cfl 0.4 at %.6f s (V %.5g)\n", t25[a],
+                v25[a], t40[b], v40[b]);
+  EXPECT_NEAR(t40[b] / t25[a], 1.0, 0.005);
+  EXPECT_NEAR(v40[b] / v25[a], 1.0, 0.01);
 }
 
 }  // namespace uwx
