@@ -203,6 +203,19 @@ void prepare_output(const fs::path& dir, bool overwrite, bool restart,
 CheckpointMeta check_restart(const std::string& file, const CaseConfig& cfg, YamlReader& reader,
                              MPI_Comm comm) {
   const CheckpointMeta meta = read_checkpoint_meta(file, comm);
+  // An explosion run (charge:) checkpoints its bubble stage as the case itself, its shock stage
+  // (1D) as the shock case it generates (stage/charge_cases.hpp).
+  if (cfg.charge.enabled && meta.dimension == 1 && cfg.dimension != 1) {
+    YamlReader shock = YamlReader::from_string(shock_case_yaml(cfg), cfg.name + "_shock.yaml");
+    (void)read_case(shock);  // fills the defaults in, as for the case itself
+    const std::string diff = restart_difference(meta.config_yaml, shock.root());
+    if (!diff.empty())
+      throw ConfigError("--restart " + file +
+                        ": the shock stage differs from the checkpoint's at " + diff +
+                        "; a restart may change only time.end, time.max_steps, output.* "
+                        "and checkpoint.*");
+    return meta;
+  }
   const std::string diff = restart_difference(meta.config_yaml, reader.root());
   if (!diff.empty())
     throw ConfigError("--restart " + file + ": the case differs from the checkpoint's at " + diff +

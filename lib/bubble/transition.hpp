@@ -84,6 +84,10 @@ BubbleSizing size_bubble(const TransitionState& s, const RpParams& liquid, RmaxC
 /// Rmax_used, P_Rmax, half_period_RP, half_period_empirical, ...), numbers to 17 digits.
 std::string transition_json(const BubbleSizing& b);
 
+/// The sizing back from a transition.json file (ConfigError naming the file and the key when it
+/// cannot be read); the numbers round-trip exactly.
+BubbleSizing read_transition_json(const std::string& path);
+
 /// One log line: t*, P0, R0 and the three radii.
 std::string transition_summary(const BubbleSizing& b);
 

@@ -231,7 +231,14 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   }
   if constexpr (kShock<Stage>) {
     if (cfg.transition.enabled) {
-      watch.emplace(cfg, stage.particles(), comm);
+      // The charge mass W of the initial state (a restored one has moved the particles).
+      if (restart) {
+        Stage fresh(cfg, comm);
+        fresh.init_particles();
+        watch.emplace(cfg, fresh.particles(), comm);
+      } else {
+        watch.emplace(cfg, stage.particles(), comm);
+      }
       watch->check(stage.time(), stage.particles());
       const auto cols = TransitionWatch<D>::columns();
       transition_csv = std::make_unique<CsvWriter>(
@@ -483,40 +490,53 @@ RunSummary run_one(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) 
 }
 
 /// An explosion run: the charge's shock stage (1D spherical) until the transition, then the
-/// bubble stage from the sized bubble, both in the output folder.
+/// bubble stage from the sized bubble, both in the output folder. A restart continues the stage
+/// its checkpoint holds: the shock stage's (1D), then the bubble stage from the start; or the
+/// bubble stage's, with the bubble sized by the transition.json in the output folder.
 RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
-  if (!opt.restart_file.empty())
-    throw ConfigError(
-        "--restart: a case with a charge: section cannot be restarted yet (run its "
-        "bubble stage again from the start)");
   const fs::path out(opt.out_dir);
+  const bool restart = !opt.restart_file.empty();
+  const bool restart_bubble =
+      restart && read_checkpoint_meta(opt.restart_file, comm).dimension == cfg.dimension;
   const std::string shock_name = cfg.name + "_shock.yaml";
   const std::string yaml = shock_case_yaml(cfg);
-  write_text_file(out / shock_name, yaml, comm);
-  YamlReader reader = YamlReader::from_string(yaml, (out / shock_name).string());
-  const CaseConfig shock = read_case(reader);
-  log_line(comm, strfmt("uwx: stage 1 of 2: the shock stage of %.6g kg of TNT (radius %.4g m) at "
-                        "%g m depth, 1D spherical (%s), until the transition",
-                        cfg.charge.mass, charge_radius(cfg.charge.mass),
-                        cfg.charge.transition.depth, (out / shock_name).string().c_str()));
-  RunOptions shock_opt = opt;
-  shock_opt.final_checkpoint = false;
-  const RunSummary first = run_one(shock, shock_opt, comm);
-  if (first.stopped_by_signal) return first;
-  if (!first.transition)
-    throw std::runtime_error(strfmt(
-        "the shock stage of the charge reached t = %.6g s without the transition (the products' "
-        "pressure never came within %g of the K1 law; see %s)",
-        first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string().c_str()));
-  const bubble::BubbleSizing& b = *first.transition;
-  const CaseConfig bubble_case = bubble_case_with(cfg, b);
-  const double to_rmax = b.time_to_r_max();
-  log_line(comm, strfmt("uwx: stage 2 of 2: the bubble stage, because the transition fired at "
-                        "t* = %.4g s: a bubble of Rmax = %.4g m at rest, gas at P(Rmax) = %.5g Pa; "
-                        "its t = 0 is t* + %.4g s after the detonation (the time to Rmax)",
-                        b.state.t, b.r_max_used, b.p_at_r_max, to_rmax));
-  RunSummary second = run_one(bubble_case, opt, comm);
-  second.transition = first.transition;
+  if (!restart) write_text_file(out / shock_name, yaml, comm);
+  std::optional<bubble::BubbleSizing> sizing;
+  RunSummary first;
+  if (restart_bubble) {
+    const std::string json = (out / "transition.json").string();
+    sizing = bubble::read_transition_json(json);
+    log_line(comm, strfmt("uwx: restart in stage 2 of 2, the bubble stage: Rmax = %.4g m, gas at "
+                          "P(Rmax) = %.5g Pa from %s",
+                          sizing->r_max_used, sizing->p_at_r_max, json.c_str()));
+  } else {
+    YamlReader reader = YamlReader::from_string(yaml, (out / shock_name).string());
+    const CaseConfig shock = read_case(reader);
+    log_line(comm, strfmt("uwx: stage 1 of 2: the shock stage of %.6g kg of TNT (radius %.4g m) "
+                          "at %g m depth, 1D spherical (%s), until the transition",
+                          cfg.charge.mass, charge_radius(cfg.charge.mass),
+                          cfg.charge.transition.depth, (out / shock_name).string().c_str()));
+    RunOptions shock_opt = opt;
+    shock_opt.final_checkpoint = false;
+    first = run_one(shock, shock_opt, comm);
+    if (first.stopped_by_signal) return first;
+    if (!first.transition)
+      throw std::runtime_error(strfmt(
+          "the shock stage of the charge reached t = %.6g s without the transition (the "
+          "products' pressure never came within %g of the K1 law; see %s)",
+          first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string().c_str()));
+    sizing = first.transition;
+    log_line(comm, strfmt("uwx: stage 2 of 2: the bubble stage, because the transition fired at "
+                          "t* = %.4g s: a bubble of Rmax = %.4g m at rest, gas at P(Rmax) = %.5g "
+                          "Pa; its t = 0 is t* + %.4g s after the detonation (the time to Rmax)",
+                          sizing->state.t, sizing->r_max_used, sizing->p_at_r_max,
+                          sizing->time_to_r_max()));
+  }
+  const CaseConfig bubble_case = bubble_case_with(cfg, *sizing);
+  RunOptions bubble_opt = opt;
+  if (!restart_bubble) bubble_opt.restart_file.clear();  // the bubble stage starts afresh
+  RunSummary second = run_one(bubble_case, bubble_opt, comm);
+  second.transition = sizing;
   return second;
 }
 
