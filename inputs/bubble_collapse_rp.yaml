@@ -35,8 +35,9 @@
 # within 5 ms (the bubble then stalls at 0.56 Rmax); with mirror walls all round there is no
 # free surface that would need it. Interface sharpness force off: it is a repulsion ~ |p|, an
 # extra pressure against the collapse that RP does not have, and not needed here.
-# Resolutions: spacing 0.12 (about 10 min), --set particles.spacing=0.18 (CI, 1 min) or 0.09
-# (48,000 particles, ~30 min); the block edges are multiples of these.
+# Resolutions: spacing 0.12 (about 2 min on 2 ranks), --set particles.spacing=0.18 (CI, 1 min),
+# 0.09 (46,656 particles, 8 min) or 0.06 (157,464, 25 min with time.scheme=position_verlet); the
+# block edges are multiples of these. The rebound is not resolved (docs/validation.md).
 case: bubble_collapse_rp
 dimension: 3
 domain:
