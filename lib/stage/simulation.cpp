@@ -504,8 +504,13 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   std::optional<bubble::BubbleSizing> sizing;
   RunSummary first;
   if (restart_bubble) {
-    const std::string json = (out / "transition.json").string();
+    // The sizing the checkpoint's run wrote next to it; a restart into another folder gets a copy.
+    const fs::path from = fs::path(opt.restart_file).parent_path() / "transition.json";
+    const std::string json = from.string();
     sizing = bubble::read_transition_json(json);
+    std::error_code ec;
+    if (!fs::equivalent(from, out / "transition.json", ec))
+      write_text_file(out / "transition.json", bubble::transition_json(*sizing), comm);
     log_line(comm, strfmt("uwx: restart in stage 2 of 2, the bubble stage: Rmax = %.4g m, gas at "
                           "P(Rmax) = %.5g Pa from %s",
                           sizing->r_max_used, sizing->p_at_r_max, json.c_str()));

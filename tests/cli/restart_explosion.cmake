@@ -3,7 +3,7 @@
 # transition.json), and from one of the shock stage (written on SIGUSR1; the bubble stage then
 # starts afresh). Both give bubble.csv, transition.csv/json and energy.csv byte for byte as one
 # uninterrupted run. A bubble-stage restart without transition.json exits 2 naming it and
-# changes nothing.
+# changes nothing; one into another folder (-o) copies transition.json there.
 #   cmake -DUWX=path/to/uwx -DSRC=source/dir -DWORK=scratch/dir -P restart_explosion.cmake
 cmake_policy(VERSION 3.25)
 if(NOT UWX OR NOT SRC OR NOT WORK)
@@ -61,6 +61,17 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "restart in stage 2 of 2, the bubble stage"
 endif()
 expect_same("${WORK}/part" "bubble-stage restart")
 message("ok   bubble-stage restart (${ck_name})")
+# Into another folder: the sizing next to the checkpoint is used and copied there.
+if(NOT out MATCHES "to continue: --restart ([^\n]+)")
+  fail("the bubble-stage restart names no checkpoint:\n${out}")
+endif()
+uwx(--set time.end=0.012 --restart "${CMAKE_MATCH_1}" -o moved)
+file(READ "${WORK}/full/transition.json" a)
+file(READ "${WORK}/moved/transition.json" b)
+if(NOT rc EQUAL 0 OR NOT a STREQUAL b)
+  fail("a restart into another folder: exit ${rc}, transition.json copied: ${b}\n${err}")
+endif()
+message("ok   bubble-stage restart into another folder")
 
 # 3. Shock stage: SIGUSR1 once its first field file exists.
 set(script [=[
