@@ -492,7 +492,7 @@ RunSummary run_one(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) 
 /// An explosion run: the charge's shock stage (1D spherical) until the transition, then the
 /// bubble stage from the sized bubble, both in the output folder. A restart continues the stage
 /// its checkpoint holds: the shock stage's (1D), then the bubble stage from the start; or the
-/// bubble stage's, with the bubble sized by the transition.json in the output folder.
+/// bubble stage's, with the bubble sized by the transition.json next to the checkpoint.
 RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   const fs::path out(opt.out_dir);
   const bool restart = !opt.restart_file.empty();
