@@ -502,7 +502,6 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   const std::string yaml = shock_case_yaml(cfg);
   if (!restart) write_text_file(out / shock_name, yaml, comm);
   std::optional<bubble::BubbleSizing> sizing;
-  RunSummary first;
   if (restart_bubble) {
     // The sizing the checkpoint's run wrote next to it; a restart into another folder gets a copy.
     const fs::path from = fs::path(opt.restart_file).parent_path() / "transition.json";
@@ -523,7 +522,7 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
                           cfg.charge.transition.depth, (out / shock_name).string().c_str()));
     RunOptions shock_opt = opt;
     shock_opt.final_checkpoint = false;
-    first = run_one(shock, shock_opt, comm);
+    const RunSummary first = run_one(shock, shock_opt, comm);
     if (first.stopped_by_signal) return first;
     if (!first.transition)
       throw std::runtime_error(strfmt(
