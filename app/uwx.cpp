@@ -149,9 +149,12 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
     else
       log_line(comm,
                strfmt("  material %s: rho0 = %g kg/m^3, Tait c0 = %g m/s, gamma = %g, "
-                      "P0 = %.4g Pa, eta = %g Pa s",
+                      "P0 = %.4g Pa, eta = %g Pa s%s",
                       m.name.c_str(), m.density, m.sound_speed, m.gamma,
-                      m.sound_speed * m.sound_speed * m.density / m.gamma, m.dynamic_viscosity));
+                      m.sound_speed * m.sound_speed * m.density / m.gamma, m.dynamic_viscosity,
+                      std::isfinite(m.cavitation_pressure)
+                          ? strfmt(", cavitation cut-off at %g Pa", m.cavitation_pressure).c_str()
+                          : ""));
   const DtLimits l = c.dimension == 1   ? dt_estimate<1>(c)
                      : c.dimension == 3 ? dt_estimate<3>(c)
                                         : dt_estimate<2>(c);
@@ -246,6 +249,7 @@ int main(int argc, char** argv) {
     YamlReader reader = YamlReader::from_file(args.case_file);
     for (const auto& s : args.sets) reader.set_override(s);
     const CaseConfig cfg = read_case(reader);
+    for (const std::string& w : fill_warnings(cfg)) log_line(comm, "uwx: warning: " + w);
     const bool restart = !args.restart.empty();
     if (restart && args.overwrite)
       throw ConfigError(

@@ -33,7 +33,7 @@ materials:
     density: 1000
     sound_speed: 10
     gamma: 7
-    background_pressure: 101325
+    background_pressure: 98872.5   # P_atm - rho g 0.25 m: P_atm at the water surface
 fill:
   - {material: water, lo: [0.0, 0.0], hi: [1.5, 7.0]}
   - {material: ambient, lo: [0.0, 7.0], hi: [1.5, 7.25]}

@@ -39,7 +39,7 @@ materials:
     density: 1000
     sound_speed: 10
     gamma: 7
-    background_pressure: 101325
+    background_pressure: 97646.25  # P_atm - rho g 0.375 m: P_atm at the water surface
 fill:
   - {material: water, lo: [0.0, 0.0, 0.0], hi: [2.8125, 6.9375, 2.8125]}
   - {material: ambient, lo: [2.8125, 0.0, 0.0], hi: [3.1875, 7.3125, 3.1875]}

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "eos/cavitation.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace uwx {
@@ -86,7 +87,46 @@ void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
            "gives more than 2e9 lattice sites in the domain (check the units: metres)");
 }
 
+/// materials.<liquid>.cavitation_pressure: a number in Pa (absolute), or off. Bubble stage only;
+/// on at the vapour pressure of water by default in an explosion case (a `charge:` section),
+/// whose water falls to a few kPa absolute around the bubble at its maximum radius.
+void read_cavitation(YamlReader& r, YAML::Node& m, const std::string& path, const CaseConfig& c,
+                     bool explosion, MaterialConfig& mc) {
+  const std::string key = "cavitation_pressure";
+  const YAML::Node& cm = m;
+  const bool given = r.has(m, key);
+  if (!given && !explosion) return;  // off; written to the resolved case only when given
+  if (given && c.stage == StageKind::shock)
+    r.fail(cm[key], path + "." + key,
+           "applies to the bubble stage's liquids (the shock stage's water is Mie-Grueneisen)");
+  if (given && cm[key].IsScalar() && cm[key].Scalar() == "off") {
+    r.get_choice(m, path, key, {"off"});
+    return;
+  }
+  mc.cavitation_pressure = r.get_number(m, path, key, any_number("Pa"), kWaterVapourPressure20C);
+  // The explosion default is checked after the charge: section (check_cavitation_default).
+  if (given && !(mc.cavitation_pressure < mc.background_pressure))
+    r.fail(cm[key], path + "." + key,
+           "must be below the material's background_pressure (" + fmt_g(mc.background_pressure) +
+               " Pa): the liquid at rest would be cut off (give a number below it, or off)");
+}
+
+/// An explosion case's liquids take the cut-off by default; one whose background pressure is
+/// not above it (water at 0 Pa, say) would start cut off everywhere.
+void check_cavitation_default(YamlReader& r, YAML::Node& root, const CaseConfig& c) {
+  const YAML::Node& mats = root["materials"];
+  for (const MaterialConfig& m : c.materials)
+    if (std::isfinite(m.cavitation_pressure) && !(m.cavitation_pressure < m.background_pressure))
+      r.fail(mats[m.name], "materials." + m.name,
+             "the cavitation cut-off of an explosion case (cavitation_pressure, default " +
+                 fmt_g(m.cavitation_pressure) + " Pa) is not below the material's " +
+                 "background_pressure (" + fmt_g(m.background_pressure) +
+                 " Pa): the water would start cut off everywhere (give the absolute pressure, "
+                 "e.g. background_pressure: 101325, or cavitation_pressure: off)");
+}
+
 void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  const bool explosion = r.has(root, "charge");
   YAML::Node mats = r.get_map(root, "", "materials");
   if (mats.size() == 0) r.fail(mats, "materials", "expected at least one material");
   for (auto it = mats.begin(); it != mats.end(); ++it) {
@@ -122,6 +162,7 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       }
       mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
       mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+      if (!gas) read_cavitation(r, m, path, c, explosion, mc);
     } else if (eos == "polytropic") {  // p = pressure (rho/rho0)^exponent (thesis eq. 2.43)
       mc.eos = EosType::polytropic;
       PolytropicGasEos& g = mc.polytropic;
@@ -197,6 +238,10 @@ void read_round_fill(YamlReader& r, YAML::Node& f, const std::string& path,
   if (r.has(f, "initial_pressure"))
     r.fail(static_cast<const YAML::Node&>(f)["initial_pressure"], path + ".initial_pressure",
            "not for a " + shape + ": it takes the pressure of the block around its centre");
+  fc.inner_pressure = r.get_choice(f, path, "inner_pressure", {"equilibrium", "absolute"},
+                                   "equilibrium") == "absolute"
+                          ? InnerPressure::absolute
+                          : InnerPressure::equilibrium;
   fc.rayleigh_pressure =
       r.get_choice(f, path, "liquid_pressure", {"uniform", "rayleigh"}, "uniform") == "rayleigh";
   if (fc.rayleigh_pressure && D != 3)
@@ -668,10 +713,74 @@ CaseConfig read_case(YamlReader& r) {
   read_gauges(r, root, c);
   read_transition(r, root, c);
   read_charge(r, root, c);
+  if (c.charge.enabled) check_cavitation_default(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();
   c.resolved_yaml = YAML::Dump(r.root());
   return c;
+}
+
+std::vector<std::string> fill_warnings(const CaseConfig& c) {
+  std::vector<std::string> out;
+  const int D = c.dimension;
+  const auto hydrostatic_liquid = [&](const FillConfig& f) {
+    const MaterialConfig& m = c.materials[f.material_index];
+    return f.shape == FillShape::block && f.initial_pressure == InitialPressure::hydrostatic &&
+           m.phase == MaterialPhase::liquid && m.eos == EosType::tait;
+  };
+  // The block's initial pressure at x (bubble_stage.cpp's lattice fill).
+  const auto pressure = [&](const FillConfig& f, const std::array<double, 3>& x) {
+    double p = c.materials[f.material_index].background_pressure;
+    for (int d = 0; d < D; ++d) {
+      const double top = c.gravity[d] < 0 ? f.hi[d] : f.lo[d];
+      p += c.materials[f.material_index].density * c.gravity[d] * (x[d] - top);
+    }
+    return p;
+  };
+  for (std::size_t a = 0; a < c.fill.size(); ++a)
+    for (std::size_t b = a + 1; b < c.fill.size(); ++b) {
+      const FillConfig &fa = c.fill[a], &fb = c.fill[b];
+      if (!hydrostatic_liquid(fa) || !hydrostatic_liquid(fb)) continue;
+      for (int n = 0; n < D; ++n) {  // a face normal to axis n
+        const double tol = 1e-9 * (c.hi[n] - c.lo[n]);
+        double face = 0;
+        if (std::abs(fa.hi[n] - fb.lo[n]) <= tol)
+          face = fa.hi[n];
+        else if (std::abs(fb.hi[n] - fa.lo[n]) <= tol)
+          face = fa.lo[n];
+        else
+          continue;
+        std::array<double, 3> lo{}, hi{};
+        bool touch = true;
+        for (int d = 0; d < D; ++d) {
+          lo[d] = d == n ? face : std::max(fa.lo[d], fb.lo[d]);
+          hi[d] = d == n ? face : std::min(fa.hi[d], fb.hi[d]);
+          touch = touch && (d == n || hi[d] > lo[d]);
+        }
+        if (!touch) continue;
+        // The pressures are linear in x: compare them at the corners of the shared face.
+        double jump = 0;
+        std::array<double, 3> at{};
+        for (int k = 0; k < (1 << D); ++k) {
+          std::array<double, 3> x{};
+          for (int d = 0; d < D; ++d) x[d] = (k >> d) & 1 ? hi[d] : lo[d];
+          const double j = pressure(fb, x) - pressure(fa, x);
+          if (std::abs(j) > std::abs(jump)) jump = j, at = x;
+        }
+        const double scale = std::max(std::abs(pressure(fa, at)), std::abs(pressure(fb, at)));
+        if (std::abs(jump) <= std::max(1.0, 1e-9 * scale)) continue;
+        char fix[64];
+        std::snprintf(fix, sizeof fix, "%.10g",
+                      c.materials[fb.material_index].background_pressure - jump);
+        out.push_back(c.source + ":" + std::to_string(fb.line) + ": fill[" + std::to_string(b) +
+                      "] (" + fb.material + ") starts " + fmt_g(std::abs(jump)) + " Pa " +
+                      (jump > 0 ? "above" : "below") + " fill[" + std::to_string(a) + "] (" +
+                      fa.material + ") where they meet at " + kAxes[n] + " = " + fmt_g(face) +
+                      " (each block's hydrostatic pressure counts from its own top): materials." +
+                      fb.material + ".background_pressure = " + fix + " removes the jump");
+      }
+    }
+  return out;
 }
 
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f) {

@@ -2,6 +2,7 @@
 // The validated case: every setting of a run, in SI units, with defaults filled in.
 // docs/input.md documents each key; read_case() is the schema.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ enum class DetonationMode { programmed, instantaneous };
 enum class OrbWeights { neighbours, uniform };
 enum class MaterialPhase { liquid, gas };
 enum class FillShape { block, circle, sphere };
+/// What a circle/sphere fill's own pressure means (docs/input.md "fill"): `equilibrium`, a bubble
+/// at rest in balance with the liquid around it (the block's pressure at the centre plus the
+/// Laplace jump); `absolute`, the material's reference-state pressure as it stands (an explosion
+/// bubble at its maximum radius, P(Rmax) = P0 (R0/Rmax)^(3 kappa), far below the water's).
+enum class InnerPressure { equilibrium, absolute };
 
 struct MaterialConfig {
   std::string name;
@@ -42,6 +48,9 @@ struct MaterialConfig {
   double gamma = 7.0;                ///< Tait exponent (gas default 1.4)
   double background_pressure = 0.0;  ///< constant added to the Tait pressure [Pa]
   double dynamic_viscosity = 0.0;    ///< eta [Pa s]
+  /// Bubble-stage liquid: the absolute pressure the EOS pressure is not allowed below (the
+  /// cavitation cut-off, eos/cavitation.hpp); -inf: off.
+  double cavitation_pressure = -std::numeric_limits<double>::infinity();
   EosType eos = EosType::tait;
   JwlEos jwl;                     ///< eos: jwl (rho0 = density); an explosive of the shock stage
   MieGruneisenEos mie_gruneisen;  ///< eos: mie_gruneisen (rho0 = density)
@@ -58,6 +67,8 @@ struct FillConfig {
   std::array<double, 3> centre{0, 0, 0};
   double radius = 0.0;
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
+  /// circle/sphere: what its material's pressure means
+  InnerPressure inner_pressure = InnerPressure::equilibrium;
   /// sphere: the liquid around it starts in the pressure field of a bubble at rest (Rayleigh)
   bool rayleigh_pressure = false;
   int line = 0;  ///< line in the case file, for messages
@@ -184,6 +195,11 @@ CaseConfig read_case(YamlReader& reader);
 /// Number of lattice particles a fill block yields (for --check and allocation); 0 for a sphere
 /// fill (its particles are counted in the blocks it lies in).
 std::size_t count_fill_particles(const CaseConfig& cfg, const FillConfig& f);
+
+/// Warnings about the initial state (empty: none): liquid blocks that meet with a jump in their
+/// hydrostatic pressures, each p_b + rho g.(x - x_top) from its own top (a soft layer above
+/// the water needs background_pressure = P_atm - rho g thickness to meet it at P_atm).
+std::vector<std::string> fill_warnings(const CaseConfig& cfg);
 
 std::string to_string(WallType w);
 

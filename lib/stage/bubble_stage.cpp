@@ -5,6 +5,7 @@
 #include <numeric>
 #include <utility>
 
+#include "eos/cavitation.hpp"
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
 #include "kernel/lattice_sum.hpp"
@@ -38,6 +39,7 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
       eos_.emplace_back(m.polytropic);
     else
       eos_.emplace_back(TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure});
+    p_cut_.push_back(m.cavitation_pressure);
     eta_.push_back(m.dynamic_viscosity);
   }
 }
@@ -68,23 +70,29 @@ void BubbleStage<D, Kernel>::init_particles() {
   for (std::size_t b = 0; b < cfg_.fill.size(); ++b) {
     const FillConfig& f = cfg_.fill[b];
     if (f.shape != FillShape::block) {
-      // A circle/sphere re-assigns the particles of the earlier blocks inside it. Its pressure:
-      // the block's hydrostatic pressure at the centre, the own-density gradient about it, and
-      // the Laplace jump (D-1) sigma/R where the phase changes.
+      // A circle/sphere re-assigns the particles of the earlier blocks inside it. Its pressure
+      // above its EOS's reference state, with its own hydrostatic gradient about the centre:
+      // `equilibrium`, a bubble at rest in balance, adds the block's hydrostatic pressure at the
+      // centre and the Laplace jump (D-1) sigma/R where the phase changes; `absolute`, an
+      // explosion bubble at its maximum radius, keeps its gas law's absolute pressure P(Rmax)
+      // (thesis eq. 2.43), far below the liquid's P_atm + rho g D: the head is the liquid's only.
       const Vec<D> centre = make_vec<D>(f.centre);
       const MaterialConfig& mat = cfg_.materials[f.material_index];
+      const bool equilibrium = f.inner_pressure == InnerPressure::equilibrium;
       for (std::size_t i = 0; i < ps_.size(); ++i) {
         if ((ps_.x[i] - centre).squaredNorm() >= f.radius * f.radius) continue;
         const FillConfig& fb = cfg_.fill[block[i]];
         const MaterialConfig& around = cfg_.materials[fb.material_index];
-        double p_h = 0.0;
-        if (fb.initial_pressure == InitialPressure::hydrostatic)
-          p_h = around.density * gravity_.dot(centre - tops[block[i]]) +
-                mat.density * gravity_.dot(ps_.x[i] - centre);
-        if (mat.phase != around.phase) p_h += (D - 1) * cfg_.surface_tension / f.radius;
+        const bool hydrostatic = fb.initial_pressure == InitialPressure::hydrostatic;
+        const double own = hydrostatic ? mat.density * gravity_.dot(ps_.x[i] - centre) : 0.0;
+        double p_h = own;
+        if (equilibrium) {
+          if (hydrostatic) p_h = around.density * gravity_.dot(centre - tops[block[i]]) + own;
+          if (mat.phase != around.phase) p_h += (D - 1) * cfg_.surface_tension / f.radius;
+        }
         set_state(i, f.material_index, p_h);
       }
-      if (f.rayleigh_pressure) add_rayleigh_pressure(f, block, set_state);
+      if (f.rayleigh_pressure) add_rayleigh_pressure(f, block, tops, set_state);
       continue;
     }
     // Hydrostatic start: p = rho0 g.(x - x_top), x_top the block corner highest against gravity.
@@ -119,11 +127,17 @@ template <int D, class Kernel>
 template <class SetState>
 void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
                                                    const std::vector<std::size_t>& block,
+                                                   const std::vector<Vec<D>>& tops,
                                                    const SetState& set_state) {
-  // The liquid of the block around the centre, outside the sphere: the pressure field of a
-  // bubble at rest in an unbounded liquid, p = p_inf + (p_B - p_inf) R/r (the potential flow
-  // of eq. 2.44 at R' = 0), on top of the block's pressure; p_B, p_inf the reference-state
-  // pressures of the sphere's and of the liquid's EOS.
+  // The liquid of the block around the centre, outside the sphere, starts in the pressure field
+  // of the bubble at rest (the liquid at rest, incompressible: p - p_inf harmonic, equal to the
+  // liquid's pressure at the interface and 0 far away):
+  //   p(x) = p_inf(x) + (p_L - p_inf(x_c)) R/r + (rho_in - rho_l) g.(x - x_c) (R/r)^3,
+  // p_inf the block's (hydrostatic) pressure, p_L = p_B(x_c) - (D-1) sigma/R the liquid's
+  // pressure at the interface level of the centre (Rayleigh-Plesset's boundary condition,
+  // thesis eq. 2.44, at R' = 0). The monopole is the potential flow of eq. 2.44; the dipole
+  // makes the pressure continuous all round the interface under gravity, where the bubble's
+  // own hydrostatic gradient (rho_in) differs from the liquid's (rho_l).
   const Vec<D> centre = make_vec<D>(f.centre);
   std::size_t around = cfg_.fill.size();
   for (std::size_t b = 0; b < cfg_.fill.size() && around == cfg_.fill.size(); ++b) {
@@ -134,13 +148,33 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
     if (in) around = b;
   }
   if (around == cfg_.fill.size()) return;  // the config checks that the centre is in a block
-  const int liquid = cfg_.fill[around].material_index;
-  const double dp =
-      reference_state_pressure(eos_[f.material_index]) - reference_state_pressure(eos_[liquid]);
+  const FillConfig& fb = cfg_.fill[around];
+  const int liquid = fb.material_index;
+  const bool hydrostatic = fb.initial_pressure == InitialPressure::hydrostatic;
+  const double p_ref_in = reference_state_pressure(eos_[f.material_index]);
+  const double p_ref_l = reference_state_pressure(eos_[liquid]);
+  // p_L - p_inf(x_c), both above the liquid's reference-state pressure.
+  double monopole = p_ref_in - p_ref_l;  // equilibrium: the heads and the jump cancel
+  if (f.inner_pressure == InnerPressure::absolute) {
+    const double head_c =
+        hydrostatic ? cfg_.materials[liquid].density * gravity_.dot(centre - tops[around]) : 0.0;
+    const double jump = cfg_.materials[f.material_index].phase != cfg_.materials[liquid].phase
+                            ? (D - 1) * cfg_.surface_tension / f.radius
+                            : 0.0;
+    monopole = (p_ref_in - jump) - p_ref_l - head_c;
+  }
+  const double drho =
+      hydrostatic ? cfg_.materials[f.material_index].density - cfg_.materials[liquid].density : 0.0;
   for (std::size_t i = 0; i < ps_.size(); ++i) {
-    const double r = (ps_.x[i] - centre).norm();
+    const Vec<D> dx = ps_.x[i] - centre;
+    const double r = dx.norm();
     if (ps_.mat[i] != liquid || block[i] != around || r < f.radius) continue;
-    set_state(i, liquid, ps_.p[i] - reference_state_pressure(eos_[liquid]) + dp * f.radius / r);
+    double p_h = ps_.p[i] - p_ref_l + monopole * f.radius / r;
+    if (drho != 0.0) {
+      const double a = f.radius / r;
+      p_h += drho * gravity_.dot(dx) * a * a * a;
+    }
+    set_state(i, liquid, p_h);
   }
 }
 
@@ -315,6 +349,19 @@ void BubbleStage<D, Kernel>::force_pass() {
 }
 
 template <int D, class Kernel>
+void BubbleStage<D, Kernel>::eos_pass() {
+  std::uint64_t cut_count = 0;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    const BubbleEos& eos = eos_[ps_.mat[i]];
+    bool cut = false;
+    ps_.p[i] = cavitation_cutoff(pressure(eos, ps_.rho[i]), p_cut_[ps_.mat[i]], cut);
+    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
+    cut_count += cut ? 1 : 0;
+  }
+  cavitating_ = cut_count;
+}
+
+template <int D, class Kernel>
 void BubbleStage<D, Kernel>::evaluate() {
   const double t0 = MPI_Wtime();
   ps_.clear_ghosts();
@@ -324,11 +371,7 @@ void BubbleStage<D, Kernel>::evaluate() {
   walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
   cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
   density_pass();
-  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    const BubbleEos& eos = eos_[ps_.mat[i]];
-    ps_.p[i] = pressure(eos, ps_.rho[i]);
-    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
-  }
+  eos_pass();
   const double t2 = MPI_Wtime();
   decomp_.halo().refresh(ps_, comm_);
   const double t3 = MPI_Wtime();

@@ -55,7 +55,7 @@ class BubbleStage {
   GaugeReading read_pressure(const std::vector<GaugePoint>& gauges) const;
   /// Output fields besides those every stage writes: two-phase cases the smoothed gas fraction
   /// C_i = sum_gas V_j W_ij / sum_j V_j W_ij of the last evaluation's state (a contour C = 0.5
-  /// in ParaView is the bubble surface; docs/paraview.md).
+  /// in ParaView is the bubble surface; docs/input.md "Output files").
   ExtraFields output_fields() const;
 
   ParticleSet<D>& particles() { return ps_; }
@@ -70,16 +70,19 @@ class BubbleStage {
   const StageTimers& timers() const { return timers_; }
   const Decomposition<D>& decomposition() const { return decomp_; }
   std::uint64_t global_count() const { return n_global_; }
+  /// Owned liquid particles whose pressure the cavitation cut-off set at the last evaluation.
+  std::uint64_t cavitating_count() const { return cavitating_; }
   double h() const { return h_; }
   /// Estimate of the first time step (for --check), from the reference sound speeds.
   static DtLimits initial_dt_estimate(const CaseConfig& cfg);
 
  private:
   /// fill entry f (a sphere, liquid_pressure: rayleigh): the liquid around it starts in the
-  /// pressure field of a bubble at rest.
+  /// pressure field of a bubble at rest; `tops` the blocks' corners highest against gravity.
   template <class SetState>
   void add_rayleigh_pressure(const FillConfig& f, const std::vector<std::size_t>& block,
-                             const SetState& set_state);
+                             const std::vector<Vec<D>>& tops, const SetState& set_state);
+  void eos_pass();  ///< p and c of the owned particles from their density, with the cut-off
   void density_pass();
   void force_pass();
   template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
@@ -101,6 +104,7 @@ class BubbleStage {
   MirrorWalls<D> walls_;
   Decomposition<D> decomp_;
   std::vector<BubbleEos> eos_;  ///< per material (Tait or polytropic gas)
+  std::vector<double> p_cut_;   ///< per material: the cavitation cut-off pressure (-inf: off)
   std::vector<double> eta_;
   Vec<D> gravity_;
   bool multiphase_;  ///< a liquid and a gas: interface sharpness force (2.33)
@@ -126,6 +130,7 @@ class BubbleStage {
   StageCounters counters_;
   StageTimers timers_;
   std::uint64_t n_global_ = 0;
+  std::uint64_t cavitating_ = 0;     ///< owned particles cut off at the last evaluation
   double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 };
 

@@ -101,7 +101,10 @@ CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s) 
   fill.centre = q.centre;
   fill.radius = r;
   fill.line = q.line;
-  fill.rayleigh_pressure = c.dimension == 3;  // the liquid in the field of a bubble at rest
+  // The gas at its absolute P(Rmax), not in balance with the water's P_atm + rho g D; the
+  // liquid in the field of the bubble at rest about it.
+  fill.inner_pressure = InnerPressure::absolute;
+  fill.rayleigh_pressure = c.dimension == 3;
   b.fill.push_back(fill);
   MaterialConfig& gas = b.materials[q.gas_index];
   if (gas.eos == EosType::polytropic) {

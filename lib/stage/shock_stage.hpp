@@ -82,6 +82,8 @@ class ShockStage {
   const StageTimers& timers() const { return timers_; }
   const Decomposition<D>& decomposition() const { return decomp_; }
   std::uint64_t global_count() const { return n_global_; }
+  /// The shock stage's water (Mie-Grueneisen) has no cavitation cut-off: always 0.
+  std::uint64_t cavitating_count() const { return 0; }
   /// Initial smoothing length h0 = h_over_spacing * spacing.
   double h() const { return cfg_.h(); }
   /// Largest smoothing length of the last evaluation (all ranks).

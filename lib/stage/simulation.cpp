@@ -176,7 +176,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   std::vector<std::string> bubble_columns{"t", "volume", "radius_equiv", "x_c"};
   if (D > 1) bubble_columns.push_back("y_c");
   if (D > 2) bubble_columns.push_back("z_c");
-  for (const char* c : {"v_c", "circularity", "top", "bottom", "mean_gas_pressure"})
+  for (const char* c : {"v_c", "circularity", "top", "bottom", "mean_gas_pressure", "cavitating"})
     bubble_columns.push_back(c);
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
   std::unique_ptr<CsvWriter> gauges_csv;
@@ -303,6 +303,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       for (int d = 0; d < D; ++d) row.push_back(b.centroid[d]);
       for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) row.push_back(x);
       row.push_back(measure_gas<D>(stage.particles(), comm).mean_pressure);  // collective
+      unsigned long long cut = stage.cavitating_count();  // liquid at the cavitation cut-off
+      MPI_Allreduce(MPI_IN_PLACE, &cut, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      row.push_back(static_cast<double>(cut));
       bubble_csv->row(row);
       if (cfg.stop_at_rebound) rebound.feed(stage.time(), b.volume);
     }

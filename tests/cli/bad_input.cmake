@@ -400,6 +400,15 @@ uwx_bad_input(charge_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\
   EXPECT "case.yaml:25: charge.centre: is outside the domain along y")
 uwx_bad_input(charge_without_mass EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: water"
   EXPECT "case.yaml:23: charge.mass: missing required key")
+uwx_bad_input(cavitation_pressure_above_the_background ARGS --set materials.water.cavitation_pressure=2339
+  EXPECT "--set materials.water.cavitation_pressure: must be below the material's background_pressure (0 Pa)")
+uwx_bad_input(cavitation_pressure_not_a_number ARGS --set materials.water.cavitation_pressure=vapour
+  EXPECT "--set materials.water.cavitation_pressure: expected a number in Pa, got \"vapour\"")
+uwx_bad_input(cavitation_default_of_an_explosion_above_the_background EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: gas"
+  EXPECT "case.yaml:11: materials.water: the cavitation cut-off of an explosion case (cavitation_pressure, default 2339 Pa) is not below the material's background_pressure (0 Pa)")
+uwx_bad_input(inner_pressure_unknown EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: 0.1, inner_pressure: hydrostatic}"
+  EXPECT "case.yaml:15: fill[1].inner_pressure: expected one of equilibrium, absolute, got \"hydrostatic\"")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 

@@ -16,7 +16,7 @@ endif()
 file(STRINGS "${WORK}/run/bubble.csv" lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
-if(NOT header STREQUAL "t,volume,radius_equiv,x_c,y_c,v_c,circularity,top,bottom,mean_gas_pressure")
+if(NOT header STREQUAL "t,volume,radius_equiv,x_c,y_c,v_c,circularity,top,bottom,mean_gas_pressure,cavitating")
   message(FATAL_ERROR "bubble_csv: header is \"${header}\"")
 endif()
 if(NOT n EQUAL 4)  # header, t = 0, 0.01, 0.02

@@ -6,8 +6,10 @@
 // water; measured +2.8 % (docs/validation.md "Bubble pulsation"). The same pipeline at an
 // acoustic Courant number of 0.4 (the explosion inputs' setting) gives the same minimum.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -38,6 +40,33 @@ void read_volume(const std::string& path, std::vector<double>& t, std::vector<do
     t.push_back(std::stod(a));
     v.push_back(std::stod(b));
   }
+}
+
+/// Column `col` of the first data row of a CSV file.
+double first_row_value(const std::string& path, int col) {
+  std::ifstream in(path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::getline(in, line);
+  std::istringstream row(line);
+  for (int k = 0; k <= col; ++k) std::getline(row, cell, ',');
+  return std::stod(cell);
+}
+
+/// One whole dataset of an output file (serial read; every rank reads the same).
+template <class T>
+std::vector<T> read_h5(const std::string& file, const char* name, hid_t type, std::size_t per) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  const hid_t sp = H5Dget_space(d);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  std::vector<T> out(dims[0] * per);
+  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Fclose(f);
+  return out;
 }
 
 /// Index of the smallest volume.
@@ -80,6 +109,44 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   // (3 particles across the radius), not a quarter of it.
   const double sphere = 4.0 / 3.0 * M_PI * std::pow(b.r_max_used, 3);
   EXPECT_NEAR(v[0] / sphere, 1.0, 0.25);
+  // The bubble stage starts at the state the sizing announces (issue 15): the gas at the
+  // absolute P(Rmax) of transition.json, not P(Rmax) plus the head of its depth (40.9 kPa
+  // before), measured -0.025 %; ...
+  const double p_gas = first_row_value((dir / "out/bubble.csv").string(), 10);
+  EXPECT_NEAR(p_gas / b.p_at_r_max, 1.0, 0.005);
+  // ... and the liquid in the Rayleigh field of the bubble at rest in hydrostatic water,
+  // p = p_inf(y) + (P(Rmax) - p_inf(y_c)) R/r + (rho_gas - rho_w) g.(x - x_c) (R/r)^3
+  // (docs/input.md "fill": the dipole keeps the pressure continuous at the interface),
+  // p_inf(y) = P_atm + rho_w g (y_s - y), at t = 0: within 2 % at 1.5 R and 3 R.
+  const std::string h5 = (dir / "out/tnt55g_ci_000000.h5").string();
+  const std::vector<double> x = read_h5<double>(h5, "position", H5T_NATIVE_DOUBLE, 3);
+  const std::vector<double> p = read_h5<double>(h5, "pressure", H5T_NATIVE_DOUBLE, 1);
+  const std::vector<unsigned char> phase = read_h5<unsigned char>(h5, "phase", H5T_NATIVE_UCHAR, 1);
+  const double p_atm = 101325, rho_w = 1000, rho_g = 10, g = 9.81, y_s = 6.9375;
+  const double xc = 0.0, yc = 3.4375, zc = 0.0, R = b.r_max_used, dx = 0.1875;
+  const double p_inf_c = p_atm + rho_w * g * (y_s - yc);
+  for (const double shell : {1.5, 3.0}) {
+    double worst = 0, worst_monopole = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double ex = x[3 * i] - xc, ey = x[3 * i + 1] - yc, ez = x[3 * i + 2] - zc;
+      const double r = std::sqrt(ex * ex + ey * ey + ez * ez);
+      if (phase[i] == 1 || std::abs(r - shell * R) > 0.5 * dx) continue;
+      const double p_inf = p_atm + rho_w * g * (y_s - x[3 * i + 1]);
+      const double monopole = p_inf + (b.p_at_r_max - p_inf_c) * R / r;
+      const double expected = monopole - (rho_g - rho_w) * g * ey * std::pow(R / r, 3);
+      worst = std::max(worst, std::abs(p[i] / expected - 1));
+      worst_monopole = std::max(worst_monopole, std::abs(p[i] / monopole - 1));
+      ++count;
+    }
+    if (testing::comm_rank() == 0)
+      std::printf(
+          "t = 0, liquid at %.1f R (%d particles): largest deviation %.2e from the "
+          "field, %.2e from its monopole alone\n",
+          shell, count, worst, worst_monopole);
+    EXPECT_GT(count, 10);
+    EXPECT_LT(worst, 0.02);
+  }
   const std::size_t k_min = index_of_minimum(v);
   ASSERT_GT(k_min, 0u);
   ASSERT_LT(k_min + 1, v.size()) << "no minimum before the end of the run";

@@ -1,0 +1,96 @@
+// The Rayleigh-field bubble collapse at its depth, under gravity (issue 15, item 2b;
+// inputs/bubble_collapse_depth.yaml, docs/validation.md "Bubble collapse at depth"): the
+// thesis's CASE 1 bubble at Rmax, its gas at the absolute P(Rmax), 3.5 m below the surface in
+// hydrostatic water, collapses in the time the same bubble takes without gravity in the same
+// domain at the same P_ref (the water at a uniform 135,660 Pa): gravity changes the collapse
+// time only by the buoyancy and the head across the bubble, both small next to the 130 kPa that
+// drive it. A gas given the head of its depth on top of P(Rmax) (the explosion runs' defect of
+// issue 15: fill inner_pressure equilibrium) is driven by 34 kPa less and collapses later: the
+// test sees that defect.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../unit/mpi_temp_dir.hpp"
+#include "io/case_config.hpp"
+#include "io/yaml_reader.hpp"
+#include "stage/simulation.hpp"
+
+namespace uwx {
+
+namespace {
+
+const std::string kCase = std::string(UWX_SOURCE_DIR) + "/inputs/bubble_collapse_depth.yaml";
+
+// The same water at the same pressure at the bubble's centre, with no gravity.
+const std::vector<std::string> kNoGravity = {"physics.gravity=[0,0,0]",
+                                             "materials.water.background_pressure=135660",
+                                             "materials.ambient.background_pressure=135660"};
+
+struct Minimum {
+  double t = 0, volume = 0, v0 = 0;
+  std::size_t rows = 0, index = 0;
+};
+
+/// The case with `sets`, run into a fresh folder; the first volume minimum of its bubble.csv.
+Minimum run(const std::vector<std::string>& sets) {
+  testing::TempDir dir({"out"});
+  YamlReader r = YamlReader::from_file(kCase);
+  for (const std::string& s : sets) r.set_override(s);
+  const CaseConfig cfg = read_case(r);
+  RunOptions opt;
+  opt.out_dir = (dir / "out").string();
+  opt.progress = false;
+  run_case(cfg, opt, MPI_COMM_WORLD);
+  std::ifstream in((dir / "out/bubble.csv").string());
+  std::string line;
+  std::getline(in, line);
+  Minimum m;
+  std::vector<double> t, v;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string a, b;
+    std::getline(row, a, ',');
+    std::getline(row, b, ',');
+    t.push_back(std::stod(a));
+    v.push_back(std::stod(b));
+  }
+  m.rows = v.size();
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (v[k] < v[m.index]) m.index = k;
+  m.t = t[m.index];
+  m.volume = v[m.index];
+  m.v0 = v.empty() ? 0.0 : v[0];
+  return m;
+}
+
+}  // namespace
+
+// Measured (dx = 0.18 m, 12,312 particles): see the EXPECTs.
+TEST(BubbleCollapseDepth, GravityLeavesTheCollapseTimeAtTheSameReferencePressure) {
+  const Minimum g = run({});
+  const Minimum flat = run(kNoGravity);
+  // The defect this guards against: the gas given the head of its depth on top of P(Rmax).
+  const Minimum head = run({"fill[4].inner_pressure=equilibrium"});
+  for (const Minimum* m : {&g, &flat, &head}) {
+    ASSERT_GT(m->index, 0u);
+    ASSERT_LT(m->index + 1, m->rows) << "no minimum before the end of the run";
+  }
+  const double diff = g.t / flat.t - 1.0, late = head.t / flat.t - 1.0;
+  if (testing::comm_rank() == 0)
+    std::printf(
+        "collapse at 3.5 m depth: t_min %.5f s with gravity, %.5f s without (%+.2f %%), "
+        "%.5f s with the head in the gas (%+.2f %%); R_min/Rmax %.3f, %.3f, %.3f\n",
+        g.t, flat.t, 100 * diff, head.t, 100 * late, std::cbrt(g.volume / g.v0),
+        std::cbrt(flat.volume / flat.v0), std::cbrt(head.volume / head.v0));
+  EXPECT_LT(std::abs(diff), 0.02);  // issue 15, item 2b
+  EXPECT_GT(late, 0.05);
+}
+
+}  // namespace uwx
