@@ -91,6 +91,14 @@ foreach(script ${UWX_RP_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
 
+# The output opened with ParaView's own XDMF readers (pvpython under Xvfb): skipped, saying so,
+# where ParaView is not installed (scripts/install-deps --paraview installs it).
+add_test(NAME paraview.xdmf_readers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_readers.sh $<TARGET_FILE:uwx>
+                 ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
+set_tests_properties(paraview.xdmf_readers PROPERTIES LABELS paraview ENVIRONMENT "${UWX_MPI_ENV}"
+                                                      SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600)
+
 if(UWX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

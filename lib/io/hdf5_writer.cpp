@@ -37,8 +37,8 @@ hid_t native_type(ElemType t) {
 }
 
 bool is_builtin_name(const std::string& name) {
-  for (const char* b :
-       {"position", "velocity", "pressure", "density", "phase", "id", "rank", "connectivity"})
+  for (const char* b : {"position", "velocity", "pressure", "density", "mass", "volume", "phase",
+                        "id", "rank", "connectivity"})
     if (name == b) return true;
   return false;
 }
@@ -49,7 +49,7 @@ std::string local_input_error(const ParticleSet<D>& ps, double time, const Extra
   const std::size_t n = ps.n_owned;
   if (!std::isfinite(time)) return "time is not finite";
   if (ps.x.size() < n || ps.v.size() < n || ps.p.size() < n || ps.rho.size() < n ||
-      ps.phase.size() < n || ps.id.size() < n)
+      ps.m.size() < n || ps.phase.size() < n || ps.id.size() < n)
     return "n_owned = " + std::to_string(n) + " exceeds the size of a particle array";
   for (std::size_t k = 0; k < extra.size(); ++k) {
     const auto& [name, values] = extra[k];
@@ -194,6 +194,12 @@ H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, doub
     put("velocity", 3, ElemType::f64, pad_to_3<D>(ps.v, n).data());
     put("pressure", 1, ElemType::f64, ps.p.data());
     put("density", 1, ElemType::f64, ps.rho.data());
+    // Mass and volume V = m/rho: what ParaView's SPH filters (SPH Volume Interpolator, SPH
+    // Plane Interpolator) weigh the particles by.
+    put("mass", 1, ElemType::f64, ps.m.data());
+    std::vector<double> volume(n);
+    for (std::size_t i = 0; i < n; ++i) volume[i] = ps.m[i] / ps.rho[i];
+    put("volume", 1, ElemType::f64, volume.data());
     put("phase", 1, ElemType::u8, ps.phase.data());
     put("id", 1, ElemType::u64, ps.id.data());
     put("rank", 1, ElemType::i32, std::vector<std::int32_t>(n, rank).data());

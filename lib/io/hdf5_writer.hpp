@@ -40,7 +40,8 @@ using ExtraFields = std::vector<std::pair<std::string, std::vector<double>>>;
 /// of `comm` must call it, with the same time, step and extra field names, in the same order).
 ///
 /// Datasets: position (N x 3 float64, padded with zeros for D < 3), velocity (N x 3 float64),
-/// pressure, density (N float64), phase (N uint8), id (N uint64), rank (N int32, the writer),
+/// pressure, density, mass, volume = mass/density (N float64), phase (N uint8), id (N uint64),
+/// rank (N int32, the writer),
 /// connectivity (N int64, 0..N-1, the XDMF Polyvertex topology), then each extra field (N
 /// float64). Root attributes: time (float64), step (int64), dimension (int32).
 /// Particles appear rank by rank: rank r's slab starts at the sum of the owned counts of ranks < r.

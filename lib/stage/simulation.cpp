@@ -137,6 +137,47 @@ void write_text_file(const fs::path& path, const std::string& text, MPI_Comm com
   if (!ok) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
+/// A restart into another folder than the checkpoint's: the field files the checkpoint's index
+/// lists (`steps`, paths relative to `from_dir`) are hard-linked into `out`, so that the new
+/// folder is self-contained (a link costs no space). Returns the folder the steps' paths are now
+/// relative to: `out` when every file was linked (or `from_dir` is `out`), else `from_dir`, and
+/// then the log says where the earlier files stay.
+std::string adopt_field_files(std::vector<XdmfStep>& steps, const std::string& from_dir,
+                              const fs::path& out, MPI_Comm comm) {
+  std::error_code ec;
+  if (steps.empty() || fs::equivalent(fs::path(from_dir.empty() ? "." : from_dir), out, ec))
+    return from_dir;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::string why;  // rank 0's first failure
+  if (rank == 0)
+    for (const XdmfStep& st : steps) {
+      const fs::path f(st.h5_file);
+      const fs::path src = f.is_absolute() ? f : fs::path(from_dir) / f;
+      const fs::path dst = out / src.filename();
+      if (!fs::exists(src, ec)) continue;  // left out by the resume, with its warning
+      if (fs::exists(dst, ec) && fs::equivalent(src, dst, ec)) continue;
+      fs::create_hard_link(src, dst, ec);
+      if (ec) {
+        why = "cannot link " + src.string() + " into " + out.string() + ": " + ec.message();
+        break;
+      }
+    }
+  int ok = why.empty() ? 1 : 0;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) {
+    log_line(comm, "uwx: note: the index of this folder lists the " + std::to_string(steps.size()) +
+                       " earlier field files in " + from_dir + " by relative path (" + why +
+                       "); keep that folder next to this one, or copy them here");
+    return from_dir;
+  }
+  for (XdmfStep& st : steps) st.h5_file = fs::path(st.h5_file).filename().string();
+  log_line(comm, "uwx: the " + std::to_string(steps.size()) + " earlier field files of " +
+                     from_dir + " are linked into " + out.string() +
+                     " (hard links): this folder holds the whole series");
+  return out.string();
+}
+
 /// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
 template <int D>
 constexpr double kHaloBytesPerGhost = sizeof(PackedParticle<D>) + sizeof(PackedRefresh);
@@ -204,8 +245,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     sched = resume_schedule(ck.meta, cfg);
     if (!opt.resolved_config_text.empty())
       write_text_file(out / "config.resolved.yaml", opt.resolved_config_text, comm);
-    const std::size_t left_out =
-        series.resume(std::move(steps), fs::path(opt.restart_file).parent_path().string());
+    const std::string from_dir = fs::path(opt.restart_file).parent_path().string();
+    const std::string recorded_dir = adopt_field_files(steps, from_dir, out, comm);
+    const std::size_t left_out = series.resume(std::move(steps), recorded_dir);
     if (left_out > 0)
       log_line(comm, strfmt("uwx: warning: %zu earlier field files recorded in the checkpoint "
                             "are missing; the index lists the others",

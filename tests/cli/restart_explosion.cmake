@@ -71,7 +71,21 @@ file(READ "${WORK}/moved/transition.json" b)
 if(NOT rc EQUAL 0 OR NOT a STREQUAL b)
   fail("a restart into another folder: exit ${rc}, transition.json copied: ${b}\n${err}")
 endif()
-message("ok   bubble-stage restart into another folder")
+# The new folder holds the whole series: the earlier field files are linked into it, and its
+# index names files of its own only.
+file(READ "${WORK}/moved/tnt55g_ci.xmf" xmf)
+string(REGEX MATCHALL ">([^<>:]+\\.h5):/position<" refs "${xmf}")
+list(LENGTH refs n_refs)
+if(xmf MATCHES "\\.\\./" OR n_refs LESS 2 OR NOT out MATCHES "are linked into")
+  fail("a restart into another folder: its index is not self-contained (${n_refs} steps):\n${xmf}\n${out}")
+endif()
+foreach(r ${refs})
+  string(REGEX REPLACE "^>|:/position<$" "" f "${r}")
+  if(NOT EXISTS "${WORK}/moved/${f}")
+    fail("a restart into another folder: ${f} of its index is not in the folder")
+  endif()
+endforeach()
+message("ok   bubble-stage restart into another folder (${n_refs} field files, self-contained)")
 
 # 3. Shock stage: SIGUSR1 once its first field file exists.
 set(script [=[

@@ -1,10 +1,14 @@
-// The whole explosion, CI-sized (issue 7, item 8; inputs/tnt55g_ci.yaml; registered on 2 ranks):
-// the charge's 1D spherical shock stage runs until the transition fires, the bubble stage starts
-// from the sized bubble, and the first bubble minimum (time from the detonation: t* + the time
-// from R0 to Rmax + the bubble stage's time to its volume minimum) comes within 25 % of the
-// empirical first period T = 2.11 W^(1/3) / (D + 10)^(5/6) (Willis; thesis eq. 2.2) for open
-// water; measured +2.8 % (docs/validation.md "Bubble pulsation"). The same pipeline at an
-// acoustic Courant number of 0.4 (the explosion inputs' setting) gives the same minimum.
+// The whole explosion, CI-sized (inputs/tnt55g_ci.yaml; registered on 2 ranks): the charge's 1D
+// spherical shock stage runs until the transition fires, the bubble stage starts from the sized
+// bubble — the gas at the absolute P(Rmax) that transition.json announces, the liquid in the
+// Rayleigh field of the hydrostatic water (issue 15: checked at t = 0) — and the first bubble
+// minimum (time from the detonation: t* + the time from R0 to Rmax + the bubble stage's time to
+// its volume minimum) is compared with the empirical first period T = 2.11 W^(1/3) / (D +
+// 10)^(5/6) (Willis; thesis eq. 2.2) for open water: measured -7.5 % (Keller-Miksis from the
+// same transition state, the model the sizing uses, gives -3.9 %; 3 particles across the radius
+// and the constant-pressure layer 5 Rmax away shorten the collapse; docs/validation.md "Bubble
+// pulsation"). The same pipeline at an acoustic Courant number of 0.4 (the explosion inputs'
+// setting) gives the same minimum.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <mpi.h>
@@ -19,6 +23,7 @@
 
 #include "../unit/mpi_temp_dir.hpp"
 #include "bubble/empirical.hpp"
+#include "bubble/rayleigh_plesset.hpp"
 #include "io/case_config.hpp"
 #include "io/yaml_reader.hpp"
 #include "stage/simulation.hpp"
@@ -154,13 +159,24 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   const double to_rmax = b.time_to_r_max();
   const double first_period = b.state.t + to_rmax + t[k_min];
   const double empirical = bubble::first_period(b.state.w, b.state.depth);
+  // Keller-Miksis from the bubble stage's own start (Rmax at rest, P(Rmax), the depth).
+  bubble::RpParams km;
+  km.p0 = b.p_at_r_max, km.r0 = b.r_max_used, km.depth = b.state.depth, km.keller_miksis = true;
+  const bubble::RpResult collapse = bubble::solve_rayleigh_plesset(km);
+  const double r_min_ratio = std::cbrt(v[k_min] / v[0]);
   if (testing::comm_rank() == 0)
     std::printf(
-        "t* = %.3g s, Rmax = %.4f m, to Rmax %.4f s, bubble minimum at %.4f s: first "
-        "period %.4f s, empirical %.4f s (%+.1f %%); R(min)/Rmax = %.2f\n",
-        b.state.t, b.r_max_used, to_rmax, t[k_min], first_period, empirical,
-        100 * (first_period / empirical - 1), std::cbrt(v[k_min] / v[0]));
-  EXPECT_NEAR(first_period / empirical, 1.0, 0.25);
+        "t* = %.3g s, Rmax = %.4f m, to Rmax %.5f s, bubble minimum at %.5f s (Keller-Miksis "
+        "%.5f s): first period %.5f s, empirical %.5f s (%+.2f %%); R_min/Rmax = %.3f "
+        "(Keller-Miksis %.3f)\n",
+        b.state.t, b.r_max_used, to_rmax, t[k_min], collapse.t_min, first_period, empirical,
+        100 * (first_period / empirical - 1), r_min_ratio, collapse.r_min / b.r_max_used);
+  // Physics: within twice the measured -7.5 % of Willis's open-water period.
+  EXPECT_NEAR(first_period / empirical, 1.0, 0.15);
+  // Regression, near the measured 0.084790 s (the minimum is sampled every 0.5 ms) and
+  // R_min/Rmax 0.389: a change of a few per cent in the collapse shows here.
+  EXPECT_NEAR(first_period, 0.084790, 0.015 * 0.084790);
+  EXPECT_NEAR(r_min_ratio, 0.389, 0.02);
 }
 
 // The explosion inputs run at time.cfl 0.4 (docs/validation.md "Bubble pulsation": the tank's

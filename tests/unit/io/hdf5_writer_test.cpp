@@ -39,6 +39,9 @@ double pressure(std::uint64_t k) {
 double density(std::uint64_t k) {
   return 1000.0 + 0.01 * double(k);
 }
+double mass(std::uint64_t k) {
+  return 0.125 + 0.5 * double(k);
+}
 std::uint8_t phase(std::uint64_t k) {
   return static_cast<std::uint8_t>(k % 4);
 }
@@ -61,6 +64,7 @@ ParticleSet<D> make_particles(Owner owner) {
     }
     ps.p[i] = pressure(k);
     ps.rho[i] = density(k);
+    ps.m[i] = mass(k);
     ps.phase[i] = phase(k);
     ps.id[i] = k;
   }
@@ -138,11 +142,11 @@ void check_round_trip(Owner owner) {
   EXPECT_EQ(out.global_n, kGlobalN);
   std::vector<std::string> names;
   for (const auto& a : out.attributes) names.push_back(a.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"velocity", "pressure", "density", "phase", "id",
-                                             "rank", "energy"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"velocity", "pressure", "density", "mass", "volume",
+                                             "phase", "id", "rank", "energy"}));
   EXPECT_EQ(out.attributes[0].ncomp, 3);
-  EXPECT_EQ(out.attributes[3].type, ElemType::u8);
-  EXPECT_EQ(out.attributes[4].type, ElemType::u64);
+  EXPECT_EQ(out.attributes[5].type, ElemType::u8);
+  EXPECT_EQ(out.attributes[6].type, ElemType::u64);
   if (comm_rank() != 0) return;
 
   EXPECT_TRUE(fs::exists(path));
@@ -153,7 +157,7 @@ void check_round_trip(Owner owner) {
   EXPECT_EQ(read_attribute<std::int64_t>(f, "step", H5T_NATIVE_INT64), 42);
   EXPECT_EQ(read_attribute<int>(f, "dimension", H5T_NATIVE_INT), D);
 
-  std::vector<double> x, v, p, rho, e;
+  std::vector<double> x, v, p, rho, m, vol, e;
   std::vector<std::uint8_t> ph;
   std::vector<std::uint64_t> id;
   std::vector<std::int32_t> rank;
@@ -163,6 +167,8 @@ void check_round_trip(Owner owner) {
   EXPECT_EQ(read_dataset(f, "velocity", H5T_NATIVE_DOUBLE, v).dims, n3);
   EXPECT_EQ(read_dataset(f, "pressure", H5T_NATIVE_DOUBLE, p).dims, n1);
   EXPECT_EQ(read_dataset(f, "density", H5T_NATIVE_DOUBLE, rho).dims, n1);
+  EXPECT_EQ(read_dataset(f, "mass", H5T_NATIVE_DOUBLE, m).dims, n1);
+  EXPECT_EQ(read_dataset(f, "volume", H5T_NATIVE_DOUBLE, vol).dims, n1);
   EXPECT_EQ(read_dataset(f, "energy", H5T_NATIVE_DOUBLE, e).dims, n1);
   const ReadBack rph = read_dataset(f, "phase", H5T_NATIVE_UINT8, ph);
   EXPECT_EQ(rph.dims, n1);
@@ -194,6 +200,8 @@ void check_round_trip(Owner owner) {
     }
     EXPECT_EQ(p[i], pressure(k));
     EXPECT_EQ(rho[i], density(k));
+    EXPECT_EQ(m[i], mass(k));
+    EXPECT_EQ(vol[i], mass(k) / density(k));
     EXPECT_EQ(ph[i], phase(k));
     EXPECT_EQ(e[i], energy(k));
     EXPECT_EQ(rank[i], owner(k));

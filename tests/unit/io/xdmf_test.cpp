@@ -233,7 +233,8 @@ void check_series(const std::vector<double>& times) {
       EXPECT_FALSE(fs::exists(xmf.string() + ".tmp"));
       const std::vector<GridSummary> grids = check_index(xmf);
       ASSERT_EQ(grids.size(), s + 1) << "index not rewritten after step " << s;
-      std::set<std::string> want{"velocity", "pressure", "density", "phase", "id", "rank"};
+      std::set<std::string> want{"velocity", "pressure", "density", "mass",
+                                 "volume",   "phase",    "id",      "rank"};
       if (D == 2) want.insert("energy");
       for (std::size_t k = 0; k <= s; ++k) {
         EXPECT_EQ(grids[k].time, times[k]);
