@@ -4,15 +4,31 @@ transition.json of `uwx inputs/tnt55g.yaml` runs), with Willis's empirical first
 Keller-Miksis's (docs/validation.md "Bubble pulsation").
 
 usage: /usr/bin/python3 tools/plot_pulsation.py OUT.png RUN[=LABEL] [RUN[=LABEL] ...]
+           [--uwx-rp build/app/uwx-rp]
+With --uwx-rp, Keller-Miksis's R(t) from the last run's bubble-stage start (Rmax at rest at
+P(Rmax), its depth) is drawn too: the model the bubble stage is checked against.
 """
 import json
 import os
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
 
-def main(out, runs):
+def keller_miksis_history(uwx_rp, j):
+    """t, R of Keller-Miksis from Rmax at rest at P(Rmax) (uwx-rp --csv)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        csv = os.path.join(tmp, "km.csv")
+        subprocess.run([uwx_rp, "--P0", repr(j["P_Rmax"]), "--R0", repr(j["Rmax_used"]), "--depth",
+                        repr(j["depth"]), "--keller-miksis", "--c", repr(j.get("sound_speed", 1500.0)),
+                        "--csv", csv], check=True, capture_output=True)
+        h = np.genfromtxt(csv, delimiter=",", names=True)
+    return h["t"], h["R"]
+
+
+def main(out, runs, uwx_rp=None):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -27,6 +43,10 @@ def main(out, runs):
             j = json.load(f)
         t0 = j["t_star"] + j["half_period_KM"]  # the bubble stage starts at Rmax
         ax.plot(d["t"] + t0, d["radius_equiv"], label=label or os.path.basename(run.rstrip("/")))
+    if uwx_rp:
+        t_km, r_km = keller_miksis_history(uwx_rp, j)
+        ax.plot(t_km + j["t_star"] + j["half_period_KM"], r_km, color="0.3", lw=1.0, ls="--",
+                label="Keller-Miksis from the bubble stage's start")
     t_emp = 2 * j["half_period_empirical"]
     ax.axvline(t_emp, color="k", ls="--", lw=0.8, label=f"empirical first period {t_emp:.4f} s")
     ax.axvline(2 * j["half_period_KM"], color="0.5", ls=":", lw=1.0,
@@ -44,6 +64,12 @@ def main(out, runs):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    rp = None
+    if "--uwx-rp" in args:
+        k = args.index("--uwx-rp")
+        rp = args[k + 1]
+        del args[k:k + 2]
+    if len(args) < 2:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2:])
+    main(args[0], args[1:], rp)

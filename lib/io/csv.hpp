@@ -55,12 +55,12 @@ class CsvWriter {
   std::uint64_t bytes_ = 0;
 };
 
-/// Write a whole table at once (collective, rank 0 writes): header `columns`, then `rows`.
 /// Columns `a` and `b` (0-based) of the rows of a table written by CsvWriter (rank 0 reads,
 /// every rank gets them; collective). Throws std::runtime_error if the file cannot be read.
 std::vector<std::pair<double, double>> read_csv_columns(const std::string& path, int a, int b,
                                                         MPI_Comm comm);
 
+/// Write a whole table at once (collective, rank 0 writes): header `columns`, then `rows`.
 void write_csv(const std::string& path, const std::vector<std::string>& columns,
                const std::vector<std::vector<double>>& rows, MPI_Comm comm);
 

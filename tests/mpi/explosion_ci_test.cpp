@@ -16,8 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,6 +23,7 @@
 #include "bubble/empirical.hpp"
 #include "bubble/rayleigh_plesset.hpp"
 #include "io/case_config.hpp"
+#include "io/csv.hpp"
 #include "io/yaml_reader.hpp"
 #include "stage/simulation.hpp"
 
@@ -34,28 +33,15 @@ namespace {
 
 /// Columns t and volume of bubble.csv.
 void read_volume(const std::string& path, std::vector<double>& t, std::vector<double>& v) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header: t,volume,...
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string a, b;
-    std::getline(row, a, ',');
-    std::getline(row, b, ',');
-    t.push_back(std::stod(a));
-    v.push_back(std::stod(b));
+  for (const auto& [time, volume] : read_csv_columns(path, 0, 1, MPI_COMM_WORLD)) {
+    t.push_back(time);
+    v.push_back(volume);
   }
 }
 
-/// Column `col` of the first data row of a CSV file.
+/// Column `col` of the first data row of a CSV file written by CsvWriter.
 double first_row_value(const std::string& path, int col) {
-  std::ifstream in(path);
-  std::string line, cell;
-  std::getline(in, line);
-  std::getline(in, line);
-  std::istringstream row(line);
-  for (int k = 0; k <= col; ++k) std::getline(row, cell, ',');
-  return std::stod(cell);
+  return read_csv_columns(path, col, col, MPI_COMM_WORLD).at(0).first;
 }
 
 /// One whole dataset of an output file (serial read; every rank reads the same).
@@ -118,6 +104,9 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   // absolute P(Rmax) of transition.json, not P(Rmax) plus the head of its depth (40.9 kPa
   // before), measured -0.025 %; ...
   const double p_gas = first_row_value((dir / "out/bubble.csv").string(), 10);
+  if (testing::comm_rank() == 0)
+    std::printf("t = 0, gas: volume-weighted mean pressure %.2f Pa, P_Rmax %.2f Pa (%+.3f %%)\n",
+                p_gas, b.p_at_r_max, 100 * (p_gas / b.p_at_r_max - 1));
   EXPECT_NEAR(p_gas / b.p_at_r_max, 1.0, 0.005);
   // ... and the liquid in the Rayleigh field of the bubble at rest in hydrostatic water,
   // p = p_inf(y) + (P(Rmax) - p_inf(y_c)) R/r + (rho_gas - rho_w) g.(x - x_c) (R/r)^3

@@ -12,13 +12,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../unit/mpi_temp_dir.hpp"
 #include "io/case_config.hpp"
+#include "io/csv.hpp"
 #include "io/yaml_reader.hpp"
 #include "stage/simulation.hpp"
 
@@ -48,25 +47,15 @@ Minimum run(const std::vector<std::string>& sets) {
   opt.out_dir = (dir / "out").string();
   opt.progress = false;
   run_case(cfg, opt, MPI_COMM_WORLD);
-  std::ifstream in((dir / "out/bubble.csv").string());
-  std::string line;
-  std::getline(in, line);
+  const auto rows = read_csv_columns((dir / "out/bubble.csv").string(), 0, 1, MPI_COMM_WORLD);
   Minimum m;
-  std::vector<double> t, v;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string a, b;
-    std::getline(row, a, ',');
-    std::getline(row, b, ',');
-    t.push_back(std::stod(a));
-    v.push_back(std::stod(b));
-  }
-  m.rows = v.size();
-  for (std::size_t k = 1; k < v.size(); ++k)
-    if (v[k] < v[m.index]) m.index = k;
-  m.t = t[m.index];
-  m.volume = v[m.index];
-  m.v0 = v.empty() ? 0.0 : v[0];
+  m.rows = rows.size();
+  if (rows.empty()) return m;
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (rows[k].second < rows[m.index].second) m.index = k;
+  m.t = rows[m.index].first;
+  m.volume = rows[m.index].second;
+  m.v0 = rows[0].second;
   return m;
 }
 
