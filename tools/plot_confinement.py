@@ -46,11 +46,11 @@ def main():
         widths.append(float(w))
         periods.append(period)
         ax.plot(t, r, label="tank %s m wide: first period %.4f s" % (w, period))
-    for spec in a.open:
+    for spec, style in zip(a.open, ["--", (0, (6, 2, 1, 2)), (0, (1, 1))]):
         run, _, label = spec.partition("=")
         t, r, period, j = load(run)
-        ax.plot(t, r, "k--", lw=0.9, label="%s: %.4f s" % (label or run, period))
-        bx.axhline(period, color="k", ls="--", lw=0.9, label=label or run)
+        ax.plot(t, r, color="k", ls=style, lw=0.9, label="%s: %.4f s" % (label or run, period))
+        bx.axhline(period, color="k", ls=style, lw=0.9, label=label or run)
     willis = 2 * j["half_period_empirical"]
     ax.axvline(willis, color="k", ls=":", lw=0.8, label="Willis, open water %.4f s" % willis)
     ax.set_xlabel("time since the detonation [s]")
@@ -66,9 +66,8 @@ def main():
                label="Keller-Miksis, unbounded")
     bx.set_xlabel("tank width [m] (depth 7 m, charge at 3.5 m)")
     bx.set_ylabel("first bubble period [s]")
-    bx.set_xscale("log")
     bx.set_xticks(sorted(widths))
-    bx.set_xticklabels(["%g" % w for w in sorted(widths)])
+    bx.set_xlim(0, 1.08 * max(widths))
     bx.grid(alpha=0.3)
     bx.legend(fontsize=7)
     fig.tight_layout()

@@ -44,6 +44,8 @@ def extrema(t, r, delta=0.02):
             found.append(best)
             want_min = not want_min
             best = k
+    if len(found) == 1 and best > found[0]:
+        found.append(int(np.argmax(r[found[0]:])) + found[0])  # a run that stopped at the rebound
     res = {}
     for key, k in zip(("min", "reb", "min2"), found):
         res["t_" + key], res["r_" + key] = t[k], r[k]

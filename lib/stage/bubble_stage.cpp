@@ -166,13 +166,13 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
   const double drho =
       hydrostatic ? cfg_.materials[f.material_index].density - cfg_.materials[liquid].density : 0.0;
   for (std::size_t i = 0; i < ps_.size(); ++i) {
-    const Vec<D> dx = ps_.x[i] - centre;
-    const double r = dx.norm();
+    const Vec<D> d = ps_.x[i] - centre;
+    const double r = d.norm();
     if (ps_.mat[i] != liquid || block[i] != around || r < f.radius) continue;
     double p_h = ps_.p[i] - p_ref_l + monopole * f.radius / r;
     if (drho != 0.0) {
       const double a = f.radius / r;
-      p_h += drho * gravity_.dot(dx) * a * a * a;
+      p_h += drho * gravity_.dot(d) * a * a * a;
     }
     set_state(i, liquid, p_h);
   }

@@ -108,6 +108,14 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
     std::printf("t = 0, gas: volume-weighted mean pressure %.2f Pa, P_Rmax %.2f Pa (%+.3f %%)\n",
                 p_gas, b.p_at_r_max, 100 * (p_gas / b.p_at_r_max - 1));
   EXPECT_NEAR(p_gas / b.p_at_r_max, 1.0, 0.005);
+  // The cavitation cut-off is on by default in an explosion case: none at t = 0 (the water
+  // starts above the vapour pressure), and bubble.csv counts the water it holds later.
+  const auto cavitating =
+      read_csv_columns((dir / "out/bubble.csv").string(), 0, 11, MPI_COMM_WORLD);
+  double most = 0;
+  for (const auto& [time, n] : cavitating) most = std::max(most, n);
+  EXPECT_EQ(cavitating.at(0).second, 0.0);
+  EXPECT_GT(most, 0.0);
   // ... and the liquid in the Rayleigh field of the bubble at rest in hydrostatic water,
   // p = p_inf(y) + (P(Rmax) - p_inf(y_c)) R/r + (rho_gas - rho_w) g.(x - x_c) (R/r)^3
   // (docs/input.md "fill": the dipole keeps the pressure continuous at the interface),

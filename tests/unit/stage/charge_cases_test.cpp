@@ -90,6 +90,8 @@ TEST(ChargeCases, BubbleCaseGainsTheSizedBubble) {
   EXPECT_EQ(b.fill[1].radius, 0.56);
   EXPECT_EQ(b.fill[1].centre, c.charge.centre);
   EXPECT_TRUE(b.fill[1].rayleigh_pressure);
+  // The explosion bubble's gas is at its absolute P(Rmax), not in balance with the water.
+  EXPECT_EQ(b.fill[1].inner_pressure, InnerPressure::absolute);
   // The thesis's Tait gas (2.45): P0 = c0^2 rho0 / gamma = P(Rmax).
   EXPECT_NEAR(b.materials[1].sound_speed * b.materials[1].sound_speed * b.materials[1].density /
                   b.materials[1].gamma,
