@@ -19,7 +19,8 @@
 # with p = P_ref at R_o gives t_min 8.4 % (R_o = 5 Rmax), 5.2 % (8 Rmax) shorter; the octant
 # cube acts like R_o ~ 0.66 * 5.76 m = 6.7 Rmax: t_min = 0.04345 s (-6.2 %).
 # The liquid starts in the pressure field of the bubble at rest, p = P_ref + (P_Rmax - P_ref)
-# Rmax/r (fill liquid_pressure: rayleigh): the pressure is continuous at the interface.
+# Rmax/r (fill liquid_pressure: rayleigh), the gas at its absolute P_Rmax (inner_pressure:
+# absolute; without gravity the same as equilibrium): the pressure is continuous at the interface.
 # Water: modified Tait (eq. 2.42) with background P_ref; c0 = 1500 m/s >= 10x the largest flow
 # speed (RP: 132 m/s at the wall just before the minimum; SPH at dx = 0.18 m: 150 m/s). The
 # thesis gives no sound speed for its bubble stage. With c0 = 1500 the water is as compressible
@@ -74,7 +75,7 @@ fill:
   - {material: ambient, lo: [0.0, 2.88, 0.0], hi: [2.88, 3.24, 3.24]}
   - {material: ambient, lo: [0.0, 0.0, 2.88], hi: [2.88, 2.88, 3.24]}
   - {material: gas, shape: sphere, centre: [0.0, 0.0, 0.0], radius: 0.564057,
-     liquid_pressure: rayleigh}
+     inner_pressure: absolute, liquid_pressure: rayleigh}
 physics:
   gravity: [0.0, 0.0, 0.0]
   density: summation
