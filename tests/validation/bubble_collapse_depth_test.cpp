@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../unit/mpi_temp_dir.hpp"
@@ -37,6 +38,34 @@ struct Minimum {
   std::size_t rows = 0, index = 0;
 };
 
+/// The time of the volume minimum as the vertex of the least-squares parabola through the rows
+/// whose radius is within 5 % of the smallest, around row k: at 3 particles across the radius
+/// the minimum is a plateau of a few ms, on which the smallest row alone moves by ~2 %.
+double parabola_vertex(const std::vector<std::pair<double, double>>& rows, std::size_t k) {
+  const auto radius = [&](std::size_t j) { return std::cbrt(rows[j].second); };
+  std::size_t lo = k, hi = k;
+  while (lo > 0 && radius(lo - 1) < 1.05 * radius(k)) --lo;
+  while (hi + 1 < rows.size() && radius(hi + 1) < 1.05 * radius(k)) ++hi;
+  if (hi - lo < 2) return rows[k].first;
+  // Normal equations of v = a + b s + c s^2, s = t - t_k.
+  double m[3][4] = {};
+  for (std::size_t j = lo; j <= hi; ++j) {
+    const double s = rows[j].first - rows[k].first, p[3] = {1.0, s, s * s};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[r][c] += p[r] * p[c];
+      m[r][3] += p[r] * rows[j].second;
+    }
+  }
+  for (int c = 0; c < 3; ++c)  // Gauss-Jordan elimination (the matrix is positive definite)
+    for (int r = 0; r < 3; ++r) {
+      if (r == c) continue;
+      const double f = m[r][c] / m[c][c];
+      for (int q = c; q < 4; ++q) m[r][q] -= f * m[c][q];
+    }
+  const double b = m[1][3] / m[1][1], c2 = m[2][3] / m[2][2];
+  return c2 > 0 ? rows[k].first - b / (2 * c2) : rows[k].first;
+}
+
 /// The case with `sets`, run into a fresh folder; the first volume minimum of its bubble.csv.
 Minimum run(const std::vector<std::string>& sets) {
   testing::TempDir dir({"out"});
@@ -53,7 +82,7 @@ Minimum run(const std::vector<std::string>& sets) {
   if (rows.empty()) return m;
   for (std::size_t k = 1; k < rows.size(); ++k)
     if (rows[k].second < rows[m.index].second) m.index = k;
-  m.t = rows[m.index].first;
+  m.t = parabola_vertex(rows, m.index);
   m.volume = rows[m.index].second;
   m.v0 = rows[0].second;
   return m;
@@ -61,7 +90,7 @@ Minimum run(const std::vector<std::string>& sets) {
 
 }  // namespace
 
-// Measured (dx = 0.18 m, 12,312 particles): see the EXPECTs.
+// dx = 0.18 m, 12,312 particles, one rank, three runs (~2 min).
 TEST(BubbleCollapseDepth, GravityLeavesTheCollapseTimeAtTheSameReferencePressure) {
   const Minimum g = run({});
   const Minimum flat = run(kNoGravity);
@@ -78,8 +107,12 @@ TEST(BubbleCollapseDepth, GravityLeavesTheCollapseTimeAtTheSameReferencePressure
         "%.5f s with the head in the gas (%+.2f %%); R_min/Rmax %.3f, %.3f, %.3f\n",
         g.t, flat.t, 100 * diff, head.t, 100 * late, std::cbrt(g.volume / g.v0),
         std::cbrt(flat.volume / flat.v0), std::cbrt(head.volume / head.v0));
-  EXPECT_LT(std::abs(diff), 0.02);  // issue 15, item 2b
-  EXPECT_GT(late, 0.05);
+  EXPECT_LT(std::abs(diff), 0.02);  // physics: the same collapse time at the same P_ref
+  // Regression, near the measured +0.47 % and t_min 0.04395 s (Keller-Miksis in open water
+  // 0.04663 s; the soft layers 5 Rmax away shorten it): a change of a few per cent shows here.
+  EXPECT_LT(std::abs(diff), 0.01);
+  EXPECT_NEAR(g.t, 0.04395, 0.01 * 0.04395);
+  EXPECT_GT(late, 0.05);  // measured +25.1 %
 }
 
 }  // namespace uwx
