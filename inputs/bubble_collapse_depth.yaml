@@ -1,6 +1,6 @@
 # The Rayleigh-field bubble collapse of inputs/bubble_collapse_rp.yaml at its depth, under gravity
-# (issue 15, item 2b; tests/validation/bubble_collapse_depth_test.cpp): the thesis's CASE 1
-# bubble at its maximum radius Rmax = 0.564057 m, at rest, its gas at the absolute pressure
+# (tests/validation/bubble_collapse_depth_test.cpp): the thesis's CASE 1 bubble at its maximum
+# radius Rmax = 0.564057 m, at rest, its gas at the absolute pressure
 # P(Rmax) = 5946.2 Pa (thesis eq. 2.43; fill inner_pressure: absolute), 3.5 m below the free
 # surface, in water that is hydrostatic: p_inf(y) = P_atm + rho g (y_s - y), 135,660 Pa at the
 # centre. The liquid starts in the field of the bubble at rest about that (liquid_pressure:

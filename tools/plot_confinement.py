@@ -63,7 +63,7 @@ def main():
     bx.plot(np.array(widths)[order], np.array(periods)[order], "o-", label="SPH, tank (dx = 0.1 m)")
     bx.axhline(willis, color="k", ls=":", lw=0.8, label="Willis 2.11 W^(1/3)/(D+10)^(5/6)")
     bx.axhline(2 * j["half_period_KM"], color="0.5", ls="-.", lw=0.9,
-               label="Keller-Miksis, unbounded")
+               label="Keller-Miksis, unbounded water (2 x its time to Rmax)")
     bx.set_xlabel("tank width [m] (depth 7 m, charge at 3.5 m)")
     bx.set_ylabel("first bubble period [s]")
     bx.set_xticks(sorted(widths))

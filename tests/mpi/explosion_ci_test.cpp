@@ -1,7 +1,7 @@
 // The whole explosion, CI-sized (inputs/tnt55g_ci.yaml; registered on 2 ranks): the charge's 1D
 // spherical shock stage runs until the transition fires, the bubble stage starts from the sized
 // bubble — the gas at the absolute P(Rmax) that transition.json announces, the liquid in the
-// Rayleigh field of the hydrostatic water (issue 15: checked at t = 0) — and the first bubble
+// Rayleigh field of the hydrostatic water (both checked at t = 0) — and the first bubble
 // minimum (time from the detonation: t* + the time from R0 to Rmax + the bubble stage's time to
 // its volume minimum) is compared with the empirical first period T = 2.11 W^(1/3) / (D +
 // 10)^(5/6) (Willis; thesis eq. 2.2) for open water: measured -7.5 % (Keller-Miksis from the
@@ -100,9 +100,9 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   // (3 particles across the radius), not a quarter of it.
   const double sphere = 4.0 / 3.0 * M_PI * std::pow(b.r_max_used, 3);
   EXPECT_NEAR(v[0] / sphere, 1.0, 0.25);
-  // The bubble stage starts at the state the sizing announces (issue 15): the gas at the
-  // absolute P(Rmax) of transition.json, not P(Rmax) plus the head of its depth (40.9 kPa
-  // before), measured -0.025 %; ...
+  // The bubble stage starts at the state the sizing announces: the gas at the absolute P(Rmax)
+  // of transition.json, not P(Rmax) plus the head of its depth (which would be 40.9 kPa),
+  // measured -0.025 %; ...
   const double p_gas = first_row_value((dir / "out/bubble.csv").string(), 10);
   if (testing::comm_rank() == 0)
     std::printf("t = 0, gas: volume-weighted mean pressure %.2f Pa, P_Rmax %.2f Pa (%+.3f %%)\n",

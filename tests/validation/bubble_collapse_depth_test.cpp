@@ -1,12 +1,12 @@
-// The Rayleigh-field bubble collapse at its depth, under gravity (issue 15, item 2b;
-// inputs/bubble_collapse_depth.yaml, docs/validation.md "Bubble collapse at depth"): the
+// The Rayleigh-field bubble collapse at its depth, under gravity
+// (inputs/bubble_collapse_depth.yaml, docs/validation.md "Bubble collapse at depth"): the
 // thesis's CASE 1 bubble at Rmax, its gas at the absolute P(Rmax), 3.5 m below the surface in
 // hydrostatic water, collapses in the time the same bubble takes without gravity in the same
 // domain at the same P_ref (the water at a uniform 135,660 Pa): gravity changes the collapse
 // time only by the buoyancy and the head across the bubble, both small next to the 130 kPa that
-// drive it. A gas given the head of its depth on top of P(Rmax) (the explosion runs' defect of
-// issue 15: fill inner_pressure equilibrium) is driven by 34 kPa less and collapses later: the
-// test sees that defect.
+// drive it. The gas given the head of its depth on top of P(Rmax) instead (fill
+// inner_pressure: equilibrium, as for a bubble in balance) is driven by 34 kPa less and
+// collapses later: the test sees that mistake too.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
