@@ -48,7 +48,7 @@ charge:
 time:
   end: 0.2                  # s of bubble time; the run stops at the end of the first rebound
   scheme: position_verlet   # one force evaluation a step (docs/theory.md "Time integration")
-  cfl: 0.4                  # checked against 0.25: the same pulsation (docs/validation.md)
+  cfl: 0.4                  # 0.25 gives the same first period (55 g, 30 x 70 x 30: docs/validation.md)
   stop_at: rebound          # the second volume maximum
 output:
   interval: 0.005

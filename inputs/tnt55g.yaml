@@ -3,8 +3,10 @@
 # (written to <out>/tnt55g_shock.yaml) until the transition criterion fires (thesis §2.6),
 # sizes the bubble (Keller-Miksis from the transition state, within 1.3 % of the empirical Rmax;
 # docs/theory.md "Transition"), then runs this bubble stage: the bubble of radius Rmax at rest
-# at (1.5, 3.5, 1.5), its gas at P(Rmax) (thesis eq. 2.43), in water at rest, hydrostatic,
-# 3.5 m below the free surface, until the bubble has passed its second volume maximum (the end
+# at (1.5, 3.5, 1.5), its gas at the absolute P(Rmax) (thesis eq. 2.43), the water at rest in
+# that bubble's Rayleigh field about the hydrostatic pressure, 3.5 m below the free surface,
+# with the cavitation cut-off at the vapour pressure (2,339 Pa, the default of a case with a
+# charge; docs/theory.md "The explosion bubble's start"), until the bubble has passed its second volume maximum (the end
 # of the first rebound).
 # Domain: the thesis's 3.0 x 7.0 x 3.0 m tank of water at dx = 0.05 m (60 x 140 x 60 = 504,000
 # particles in the whole tank), modelled as the quarter x, z in [0, 1.5]: the tank and the
@@ -23,9 +25,9 @@
 # Re = 1000 viscosity is far smaller than it); no interface force (it scales with the absolute
 # pressure, 136 kPa here). Position Verlet: one force evaluation a step instead of the
 # predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time integration"),
-# at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first period to
-# 0.02 % at 30 x 70 x 30, 48 x 112 x 48 and 60 x 140 x 60; not a general setting: the
-# Rayleigh-field bubble-collapse case is unstable at 0.4).
+# at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first period at
+# 30 x 70 x 30; not a general setting: without the cavitation cut-off the water in tension
+# next to the gas makes the Rayleigh-field bubble-collapse case unstable at 0.4).
 # CI-sized: inputs/tnt55g_ci.yaml; other charges: inputs/tnt10g.yaml, inputs/tnt35g.yaml.
 case: tnt55g
 dimension: 3
