@@ -43,14 +43,20 @@ def main(out, runs, uwx_rp=None):
             j = json.load(f)
         t0 = j["t_star"] + j["half_period_KM"]  # the bubble stage starts at Rmax
         ax.plot(d["t"] + t0, d["radius_equiv"], label=label or os.path.basename(run.rstrip("/")))
-    if uwx_rp:
-        t_km, r_km = keller_miksis_history(uwx_rp, j)
-        ax.plot(t_km + j["t_star"] + j["half_period_KM"], r_km, color="0.3", lw=1.0, ls="--",
-                label="Keller-Miksis from the bubble stage's start")
     t_emp = 2 * j["half_period_empirical"]
     ax.axvline(t_emp, color="k", ls="--", lw=0.8, label=f"empirical first period {t_emp:.4f} s")
-    ax.axvline(2 * j["half_period_KM"], color="0.5", ls=":", lw=1.0,
-               label=f"Keller-Miksis, open water {2 * j['half_period_KM']:.4f} s")
+    if uwx_rp:
+        t_km, r_km = keller_miksis_history(uwx_rp, j)
+        t_km = t_km + j["t_star"] + j["half_period_KM"]
+        ax.plot(t_km, r_km, color="0.3", lw=1.0, ls="--",
+                label="Keller-Miksis from the bubble stage's start")
+        # The first period as tools/pulsation_table.py counts it: detonation to the model's minimum.
+        t_first = t_km[np.argmin(r_km[: np.argmax(np.diff(r_km) > 0) + 2])]
+        ax.axvline(t_first, color="0.5", ls=":", lw=1.0,
+                   label=f"Keller-Miksis's first period {t_first:.4f} s")
+    else:
+        ax.axvline(2 * j["half_period_KM"], color="0.5", ls=":", lw=1.0,
+                   label=f"2 x Keller-Miksis's time to Rmax {2 * j['half_period_KM']:.4f} s")
     ax.axhline(j["Rmax_empirical"], color="k", ls="-.", lw=0.6,
                label=f"empirical Rmax {j['Rmax_empirical']:.3f} m")
     ax.set_xlabel("time since the detonation [s]")
