@@ -5,7 +5,7 @@ period against the tank's width, with Willis's open-water period, Keller-Miksis'
 model in an unbounded liquid) and the open-water SPH runs.
 
 usage: /usr/bin/python3 tools/plot_confinement.py OUT.png WIDTH=RUN [WIDTH=RUN ...]
-           [--open RUN[=LABEL] ...]
+           [--open RUN[=LABEL] ...] [--uwx-rp build/app/uwx-rp]
 WIDTH is the full tank's width [m]; RUN a folder with bubble.csv and transition.json.
 """
 import argparse
@@ -13,6 +13,8 @@ import json
 import os
 
 import numpy as np
+
+from pulsation_table import keller_miksis
 
 
 def load(run):
@@ -32,6 +34,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("tanks", nargs="+", metavar="WIDTH=RUN")
     ap.add_argument("--open", action="append", default=[], metavar="RUN[=LABEL]")
+    ap.add_argument("--uwx-rp", default="build/app/uwx-rp")
     a = ap.parse_args()
     import matplotlib
 
@@ -62,8 +65,9 @@ def main():
     order = np.argsort(widths)
     bx.plot(np.array(widths)[order], np.array(periods)[order], "o-", label="SPH, tank (dx = 0.1 m)")
     bx.axhline(willis, color="k", ls=":", lw=0.8, label="Willis 2.11 W^(1/3)/(D+10)^(5/6)")
-    bx.axhline(2 * j["half_period_KM"], color="0.5", ls="-.", lw=0.9,
-               label="Keller-Miksis, unbounded water (2 x its time to Rmax)")
+    # Detonation to the model's minimum, as tools/pulsation_table.py counts the first period.
+    km = j["t_star"] + j["half_period_KM"] + keller_miksis(a.uwx_rp, j)["t_min"]
+    bx.axhline(km, color="0.5", ls="-.", lw=0.9, label="Keller-Miksis, unbounded water")
     bx.set_xlabel("tank width [m] (depth 7 m, charge at 3.5 m)")
     bx.set_ylabel("first bubble period [s]")
     bx.set_xticks(sorted(widths))
