@@ -14,7 +14,7 @@ import os
 
 import numpy as np
 
-from pulsation_table import keller_miksis
+from pulsation_table import extrema, keller_miksis
 
 
 def load(run):
@@ -23,10 +23,8 @@ def load(run):
         j = json.load(f)
     t0 = j["t_star"] + j["half_period_KM"]  # the bubble stage starts at Rmax
     r = d["radius_equiv"]
-    k = int(np.argmax(r < 0.8 * r[0]))
-    while k + 1 < len(r) and r[k + 1] <= r[k]:
-        k += 1
-    return d["t"] + t0, r, t0 + d["t"][k], j
+    t_min = extrema(d["t"], r / r[0])["t_min"]
+    return d["t"] + t0, r, t0 + t_min, j
 
 
 def main():

@@ -16,14 +16,15 @@ import tempfile
 
 import numpy as np
 
+from pulsation_table import keller_miksis_command
+
 
 def keller_miksis_history(uwx_rp, j):
     """t, R of Keller-Miksis from Rmax at rest at P(Rmax) (uwx-rp --csv)."""
     with tempfile.TemporaryDirectory() as tmp:
         csv = os.path.join(tmp, "km.csv")
-        subprocess.run([uwx_rp, "--P0", repr(j["P_Rmax"]), "--R0", repr(j["Rmax_used"]), "--depth",
-                        repr(j["depth"]), "--keller-miksis", "--c", repr(j.get("sound_speed", 1500.0)),
-                        "--csv", csv], check=True, capture_output=True)
+        subprocess.run(keller_miksis_command(uwx_rp, j) + ["--csv", csv], check=True,
+                       capture_output=True)
         h = np.genfromtxt(csv, delimiter=",", names=True)
     return h["t"], h["R"]
 

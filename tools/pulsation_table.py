@@ -18,12 +18,17 @@ import subprocess
 import numpy as np
 
 
+def keller_miksis_command(uwx_rp, j):
+    """uwx-rp's Keller-Miksis from the bubble stage's start: Rmax at rest at P(Rmax), at the depth
+    of transition.json `j`."""
+    return [uwx_rp, "--P0", repr(j["P_Rmax"]), "--R0", repr(j["Rmax_used"]), "--depth",
+            repr(j["depth"]), "--keller-miksis", "--c", repr(j.get("sound_speed", 1500.0))]
+
+
 def keller_miksis(uwx_rp, j):
-    """t_min and R_min of Keller-Miksis from Rmax at rest at P(Rmax) (the bubble stage's start)."""
-    out = subprocess.run([uwx_rp, "--P0", repr(j["P_Rmax"]), "--R0", repr(j["Rmax_used"]),
-                          "--depth", repr(j["depth"]), "--keller-miksis",
-                          "--c", repr(j.get("sound_speed", 1500.0))],
-                         check=True, capture_output=True, text=True).stdout
+    """t_min and R_min of Keller-Miksis from the bubble stage's start."""
+    out = subprocess.run(keller_miksis_command(uwx_rp, j), check=True, capture_output=True,
+                         text=True).stdout
     row = {}
     for key in ("t_min", "R_min"):
         m = re.search(r"^%s \[.\]\s+(\S+)\s+(\S+)" % key, out, re.M)
