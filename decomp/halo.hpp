@@ -1,8 +1,9 @@
 #pragma once
 // Ghost-particle halo: each rank receives, as ghosts, copies of the foreign particles within
-// `range` of its box (DESIGN.md §5). exchange() appends them after the owned particles and
-// remembers what went where; refresh() re-sends the fields computed afterwards (density,
-// volume, pressure, sound speed) in the same order.
+// `range` of its box (docs/architecture.md "Decomposition"). exchange() appends them, with every
+// field of the registry, after the owned particles and remembers what went where; refresh()
+// re-sends any list of fields (by default those the density/EOS pass computes) in the same
+// order.
 #include <mpi.h>
 
 #include <algorithm>
@@ -51,43 +52,23 @@ class Halo {
 
   const std::vector<int>& peers() const { return peers_; }
 
-  /// Append the halo ghosts to `ps` (which must hold no ghosts yet).
+  /// Append the halo ghosts, with every field, to `ps` (which must hold no ghosts yet).
   void exchange(ParticleSet<D>& ps, MPI_Comm comm) {
     send_.assign(peers_.size(), {});
-    std::vector<std::vector<PackedParticle<D>>> out(peers_.size());
     for (std::size_t i = 0; i < ps.n_owned; ++i)
       for (std::size_t k = 0; k < peers_.size(); ++k)
-        if (distance2(boxes_[peers_[k]], ps.x[i]) < range2_) {
+        if (distance2(boxes_[peers_[k]], ps.x[i]) < range2_)
           send_[k].push_back(static_cast<std::uint32_t>(i));
-          out[k].push_back(pack(ps, i));
-        }
-    const auto in = uwx::exchange(peers_, out, comm, 100);
     first_ghost_ = ps.size();
-    std::size_t total = 0;
-    for (const auto& v : in) total += v.size();
-    ps.resize(first_ghost_ + total);
-    std::size_t k = first_ghost_;
-    for (const auto& v : in)
-      for (const auto& q : v) unpack(q, ps, k++);
-    ghost_count_ = total;
+    ghost_count_ = receive(ps, comm, kAllFields<D>, 100, true);
   }
 
-  /// Re-send density, volume, pressure and sound speed of the particles sent by exchange().
-  void refresh(ParticleSet<D>& ps, MPI_Comm comm) const {
-    std::vector<std::vector<PackedRefresh>> out(peers_.size());
-    for (std::size_t k = 0; k < peers_.size(); ++k)
-      for (const std::uint32_t i : send_[k])
-        out[k].push_back({ps.rho[i], ps.vol[i], ps.p[i], ps.c[i]});
-    const auto in = uwx::exchange(peers_, out, comm, 200);
-    std::size_t g = first_ghost_;
-    for (const auto& v : in)
-      for (const auto& q : v) {
-        ps.rho[g] = q.rho;
-        ps.vol[g] = q.vol;
-        ps.p[g] = q.p;
-        ps.c[g] = q.c;
-        ++g;
-      }
+  /// Re-send `fields` (a tuple of registry rows; by default those the density/EOS pass
+  /// computes) of the particles sent by exchange(), onto the same ghosts.
+  template <class Fields = decltype(kRefreshedFields<D>)>
+  void refresh(ParticleSet<D>& ps, MPI_Comm comm,
+               const Fields& fields = kRefreshedFields<D>) const {
+    receive(ps, comm, fields, 200, false);
   }
 
   /// Re-send one per-particle field (an array over ps, e.g. interface normals) of the particles
@@ -106,6 +87,25 @@ class Halo {
   std::size_t ghost_count() const { return ghost_count_; }
 
  private:
+  /// Send `fields` of the particles in send_ to the peers; write what arrives onto the ghosts
+  /// from first_ghost_ on (appending them when `append`). Returns the number received.
+  template <class Fields>
+  std::size_t receive(ParticleSet<D>& ps, MPI_Comm comm, const Fields& fields, int tag,
+                      bool append) const {
+    constexpr std::size_t stride = packed_bytes<Fields>();
+    std::vector<std::vector<std::byte>> out(peers_.size());
+    for (std::size_t k = 0; k < peers_.size(); ++k) pack_particles(ps, send_[k], fields, out[k]);
+    const auto in = uwx::exchange(peers_, out, comm, tag);
+    std::size_t total = 0;
+    for (const auto& v : in) total += v.size() / stride;
+    if (append) ps.resize(first_ghost_ + total);
+    std::size_t g = first_ghost_;
+    for (const auto& v : in)
+      for (std::size_t at = 0; at < v.size(); at += stride)
+        unpack_fields(v.data() + at, ps, g++, fields);
+    return total;
+  }
+
   std::vector<Box<D>> boxes_;
   int rank_ = 0;
   double range2_ = 0;

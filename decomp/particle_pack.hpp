@@ -1,69 +1,97 @@
 #pragma once
-// One particle as plain bytes, for halo and migration messages (every field the pair loop reads
-// and the state the integrator carries).
-#include <cstdint>
+// Particles as plain bytes for halo, refresh and migration messages, made from the field
+// registry (core/particles.hpp): a packed particle is the bytes of the chosen fields in registry
+// order with no padding, so that messages are reproducible byte for byte.
+#include <array>
+#include <cstddef>
 #include <cstring>
+#include <type_traits>
+#include <vector>
 
 #include "core/particles.hpp"
 
 namespace uwx {
 
+/// Bytes of one particle's fields of a tuple of FieldDesc.
+template <class Fields>
+constexpr std::size_t packed_bytes() {
+  return []<class... Desc>(std::type_identity<std::tuple<Desc...>>) {
+    return (sizeof(typename Desc::Value) + ... + std::size_t{0});
+  }(std::type_identity<std::remove_cvref_t<Fields>>{});
+}
+
+/// Particle i's `fields` to b (packed_bytes<Fields>() bytes); returns the byte after them.
+template <int D, class Fields>
+std::byte* pack_fields(const ParticleSet<D>& ps, std::size_t i, const Fields& fields,
+                       std::byte* b) {
+  for_each_desc(fields, [&](const auto& d) {
+    using T = typename std::remove_cvref_t<decltype(d)>::Value;
+    std::memcpy(b, FieldValue<T>::data((ps.*d.member)[i]), sizeof(T));
+    b += sizeof(T);
+  });
+  return b;
+}
+
+/// The bytes at b onto particle k's `fields`; returns the byte after them.
+template <int D, class Fields>
+const std::byte* unpack_fields(const std::byte* b, ParticleSet<D>& ps, std::size_t k,
+                               const Fields& fields) {
+  for_each_desc(fields, [&](const auto& d) {
+    using T = typename std::remove_cvref_t<decltype(d)>::Value;
+    std::memcpy(FieldValue<T>::data((ps.*d.member)[k]), b, sizeof(T));
+    b += sizeof(T);
+  });
+  return b;
+}
+
+/// Append the `fields` of particles `idx` of ps to `out`, one particle after another.
+template <int D, class Fields, class Indices>
+void pack_particles(const ParticleSet<D>& ps, const Indices& idx, const Fields& fields,
+                    std::vector<std::byte>& out) {
+  constexpr std::size_t stride = packed_bytes<Fields>();
+  std::size_t at = out.size();
+  out.resize(at + stride * idx.size());
+  for (const auto i : idx) {
+    pack_fields(ps, i, fields, out.data() + at);
+    at += stride;
+  }
+}
+
+/// Every field of the registry, as halo ghosts and migrating particles carry them.
 template <int D>
-struct PackedParticle {
-  double x[D], v[D];
-  double m, rho, vol, p, e, h, c;
-  std::uint64_t id, key;
-  std::uint32_t cost;
-  std::uint8_t phase, mat;
-};
+inline constexpr auto kAllFields = field_group<D, FieldGroup::all>();
+/// The fields the density/EOS pass computes, which ghosts take again before the force pass.
+template <int D>
+inline constexpr auto kRefreshedFields = field_group<D, FieldGroup::refreshed>();
+
+/// One particle with every field, as bytes (tests compare whole particles with it).
+template <int D>
+using PackedParticle = std::array<std::byte, packed_bytes<decltype(kAllFields<D>)>()>;
 
 template <int D>
 PackedParticle<D> pack(const ParticleSet<D>& ps, std::size_t i) {
   PackedParticle<D> q;
-  std::memset(&q, 0, sizeof q);  // padding bytes defined, so messages are reproducible
-  for (int d = 0; d < D; ++d) {
-    q.x[d] = ps.x[i][d];
-    q.v[d] = ps.v[i][d];
-  }
-  q.m = ps.m[i];
-  q.rho = ps.rho[i];
-  q.vol = ps.vol[i];
-  q.p = ps.p[i];
-  q.e = ps.e[i];
-  q.h = ps.h[i];
-  q.c = ps.c[i];
-  q.id = ps.id[i];
-  q.key = ps.key[i];
-  q.cost = ps.cost[i];
-  q.phase = ps.phase[i];
-  q.mat = ps.mat[i];
+  pack_fields(ps, i, kAllFields<D>, q.data());
   return q;
 }
 
 /// Write q onto particle k of ps (which must exist).
 template <int D>
 void unpack(const PackedParticle<D>& q, ParticleSet<D>& ps, std::size_t k) {
-  for (int d = 0; d < D; ++d) {
-    ps.x[k][d] = q.x[d];
-    ps.v[k][d] = q.v[d];
-  }
-  ps.m[k] = q.m;
-  ps.rho[k] = q.rho;
-  ps.vol[k] = q.vol;
-  ps.p[k] = q.p;
-  ps.e[k] = q.e;
-  ps.h[k] = q.h;
-  ps.c[k] = q.c;
-  ps.id[k] = q.id;
-  ps.key[k] = q.key;
-  ps.cost[k] = q.cost;
-  ps.phase[k] = q.phase;
-  ps.mat[k] = q.mat;
+  unpack_fields(q.data(), ps, k, kAllFields<D>);
 }
 
-/// The fields that change between the halo exchange and the force pass.
-struct PackedRefresh {
-  double rho, vol, p, c;
-};
+/// The value of one field (`member`) of a packed particle.
+template <int D, class T>
+T packed_value(const PackedParticle<D>& q, std::vector<T> ParticleSet<D>::*member) {
+  T value{};
+  std::size_t at = 0;
+  for_each_desc(kAllFields<D>, [&](const auto& d) {
+    if (same_member(d.member, member))
+      std::memcpy(FieldValue<T>::data(value), q.data() + at, sizeof(T));
+    at += sizeof(typename std::remove_cvref_t<decltype(d)>::Value);
+  });
+  return value;
+}
 
 }  // namespace uwx

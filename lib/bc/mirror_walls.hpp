@@ -68,19 +68,15 @@ class MirrorWalls {
     }
   }
 
-  /// Copy the fields computed after the ghosts were made (density, volume, pressure, sound
-  /// speed) from each source onto its images.
+  /// Copy the fields the density/EOS pass computed after the ghosts were made (the registry's
+  /// refreshed fields) from each source onto its images.
   void refresh(ParticleSet<D>& ps, const std::vector<std::uint32_t>& src) const {
     const std::size_t first = ps.size() - src.size();  // the images are the last ghosts
-    for (std::size_t g = 0; g < src.size(); ++g) {
-      const std::size_t k = first + g, i = src[g];
-      ps.rho[k] = ps.rho[i];
-      ps.vol[k] = ps.vol[i];
-      ps.p[k] = ps.p[i];
-      ps.c[k] = ps.c[i];
-    }
+    for_each_desc(field_group<D, FieldGroup::refreshed>(), [&](const auto& d) {
+      auto& a = ps.*d.member;
+      for (std::size_t g = 0; g < src.size(); ++g) a[first + g] = a[src[g]];
+    });
   }
-
   /// Copy a vector field (e.g. interface normals) from each source onto its images, mirrored:
   /// the components along the axes an image was reflected across change sign.
   void refresh_vectors(std::vector<Vec<D>>& f, const std::vector<std::uint32_t>& src,

@@ -57,23 +57,23 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"bubble_csv_bytes", u, &m.bubble_csv_bytes}};
 }
 
-/// One per-particle dataset with one value per particle; P is void* or const void*.
-template <class P>
-struct Column {
-  const char* name;
-  hid_t type;
-  P data;
-};
+/// The HDF5 type of one component of a field of type T.
+template <class T>
+hid_t component_type() {
+  if constexpr (std::is_same_v<T, std::uint8_t>)
+    return H5T_NATIVE_UINT8;
+  else if constexpr (std::is_same_v<T, std::uint32_t>)
+    return H5T_NATIVE_UINT32;
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return H5T_NATIVE_UINT64;
+  else
+    return H5T_NATIVE_DOUBLE;  // double, and the components of Vec<D>
+}
 
-template <class PS, class P = std::conditional_t<std::is_const_v<PS>, const void*, void*>>
-std::vector<Column<P>> columns(PS& ps) {
-  const hid_t f = H5T_NATIVE_DOUBLE, u8 = H5T_NATIVE_UINT8, u64 = H5T_NATIVE_UINT64;
-  return {{"mass", f, ps.m.data()},        {"density", f, ps.rho.data()},
-          {"volume", f, ps.vol.data()},    {"pressure", f, ps.p.data()},
-          {"energy", f, ps.e.data()},      {"smoothing_length", f, ps.h.data()},
-          {"sound_speed", f, ps.c.data()}, {"phase", u8, ps.phase.data()},
-          {"material", u8, ps.mat.data()}, {"id", u64, ps.id.data()},
-          {"key", u64, ps.key.data()}};
+/// The registry rows a checkpoint holds (FieldInfo::checkpointed).
+template <int D>
+constexpr auto checkpoint_fields() {
+  return field_group<D, FieldGroup::checkpointed>();
 }
 
 /// FNV-1a (64 bit) of `n` bytes, continuing from `h`.
@@ -90,15 +90,10 @@ std::uint64_t local_checksum(const ParticleSet<D>& ps, std::size_t n) {
   std::uint64_t sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t h = 14695981039346656037ull;
-    h = fnv1a(h, ps.x[i].data(), D * sizeof(double));
-    h = fnv1a(h, ps.v[i].data(), D * sizeof(double));
-    for (const double* f :
-         {&ps.m[i], &ps.rho[i], &ps.vol[i], &ps.p[i], &ps.e[i], &ps.h[i], &ps.c[i]})
-      h = fnv1a(h, f, sizeof(double));
-    h = fnv1a(h, &ps.phase[i], 1);
-    h = fnv1a(h, &ps.mat[i], 1);
-    h = fnv1a(h, &ps.id[i], sizeof(std::uint64_t));
-    h = fnv1a(h, &ps.key[i], sizeof(std::uint64_t));
+    for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      h = fnv1a(h, FieldValue<T>::data((ps.*d.member)[i]), sizeof(T));
+    });
     sum += h;
   }
   return sum;
@@ -198,12 +193,12 @@ CheckpointMeta read_meta(hid_t file, const Where& w) {
     throw std::runtime_error(std::string("not a uwx checkpoint (no '") + kFormatAttr +
                              "' attribute)");
   read_attribute(file, w, kFormatAttr, H5T_NATIVE_INT64, &m.format);
-  if (m.format < 1 || m.format > kCheckpointFormat)
-    throw std::runtime_error("checkpoint format " + std::to_string(m.format) +
-                             "; this uwx reads format 1 to " + std::to_string(kCheckpointFormat));
-  for (const Scalar& s : scalars(m))
-    if (m.format >= 2 || std::string_view(s.name) != "next_dt")
-      read_attribute(file, w, s.name, s.type, s.value);
+  if (m.format != kCheckpointFormat)
+    throw std::runtime_error(
+        "checkpoint format " + std::to_string(m.format) + "; this uwx reads format " +
+        std::to_string(kCheckpointFormat) +
+        (m.format < kCheckpointFormat ? " (continue the run with the uwx that wrote it)" : ""));
+  for (const Scalar& s : scalars(m)) read_attribute(file, w, s.name, s.type, s.value);
   m.config_yaml = read_text(file, w, "config_yaml");
   m.xdmf_series = read_text(file, w, "xdmf_series");
   return m;
@@ -249,10 +244,8 @@ void write_checkpoint(const std::string& path, const ParticleSet<D>& ps, const C
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::size_t n = ps.n_owned;
-  int bad = ps.x.size() < n || ps.v.size() < n || ps.m.size() < n || ps.rho.size() < n ||
-            ps.vol.size() < n || ps.p.size() < n || ps.e.size() < n || ps.h.size() < n ||
-            ps.c.size() < n || ps.phase.size() < n || ps.mat.size() < n || ps.id.size() < n ||
-            ps.key.size() < n;
+  int bad = 0;
+  for_each_desc(checkpoint_fields<D>(), [&](const auto& d) { bad |= (ps.*d.member).size() < n; });
   MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, comm);
   if (bad)
     throw std::invalid_argument("write_checkpoint('" + path +
@@ -279,13 +272,16 @@ void write_checkpoint(const std::string& path, const ParticleSet<D>& ps, const C
     for (const Scalar& s : scalars(m))
       hdf5::write_attribute(file.get(), where, s.name, s.type, s.value);
     hdf5::write_attribute(file.get(), where, "checksum", H5T_NATIVE_UINT64, &checksum);
-    const hid_t f64 = H5T_NATIVE_DOUBLE;
-    write_dataset(file.get(), "position", m.global_n, offset, n, D, f64,
-                  flatten<D>(ps.x, n).data());
-    write_dataset(file.get(), "velocity", m.global_n, offset, n, D, f64,
-                  flatten<D>(ps.v, n).data());
-    for (const auto& col : columns(ps))
-      write_dataset(file.get(), col.name, m.global_n, offset, n, 1, col.type, col.data);
+    for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      const auto& a = ps.*d.member;
+      if constexpr (std::is_same_v<T, Vec<D>>)
+        write_dataset(file.get(), d.info.name, m.global_n, offset, n, D, component_type<T>(),
+                      flatten<D>(a, n).data());
+      else
+        write_dataset(file.get(), d.info.name, m.global_n, offset, n, 1, component_type<T>(),
+                      a.data());
+    });
     auto put_text = [&](const char* name, const std::string& text) {  // rank 0's copy
       write_dataset(file.get(), name, text.size(), 0, rank == 0 ? text.size() : 0, 1,
                     H5T_NATIVE_UINT8, rank == 0 ? text.data() : nullptr);
@@ -321,14 +317,17 @@ Checkpoint<D> read_checkpoint(const std::string& path, MPI_Comm comm) {
     ParticleSet<D>& ps = ck.particles;
     ps.resize(count);
     ps.n_owned = count;
-    std::vector<double> flat(D * count);
-    const hid_t f64 = H5T_NATIVE_DOUBLE;
-    read_rows(file, w, "position", n, D, lo, count, f64, flat.data());
-    unflatten<D>(flat, ps.x);
-    read_rows(file, w, "velocity", n, D, lo, count, f64, flat.data());
-    unflatten<D>(flat, ps.v);
-    for (const auto& col : columns(ps))
-      read_rows(file, w, col.name, n, 1, lo, count, col.type, col.data);
+    for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      auto& a = ps.*d.member;
+      if constexpr (std::is_same_v<T, Vec<D>>) {
+        std::vector<double> flat(D * count);
+        read_rows(file, w, d.info.name, n, D, lo, count, component_type<T>(), flat.data());
+        unflatten<D>(flat, a);
+      } else {
+        read_rows(file, w, d.info.name, n, 1, lo, count, component_type<T>(), a.data());
+      }
+    });
   });
   if (global_checksum(ck.particles, ck.particles.n_owned, comm) != checksum)
     throw CheckpointError("checkpoint '" + path +

@@ -1,12 +1,12 @@
 #pragma once
-// Checkpoints (DESIGN.md §5): one HDF5 file holding the whole state of a run, so that it can be
+// Checkpoints (docs/architecture.md "Checkpoints"): one HDF5 file holding the whole state of a run, so that it can be
 // continued bitwise identically, on any number of ranks, after a wall-time limit or a signal.
 // The file is written collectively with MPI-IO (each rank's owned particles as one slab, at the
 // exclusive scan of the counts), under `path + ".tmp"`, and renamed to `path` when complete.
 //
-// Contents: the particle fields in full precision (position, velocity N x D; mass, density,
-// volume, pressure, energy, smoothing_length, sound_speed N float64; phase, material N uint8;
-// id, key N uint64), the resolved case as YAML text (config_yaml, N_chars uint8), the record of
+// Contents: the checkpointed particle fields of the registry (core/particles.hpp) in full
+// precision under their registry names (position, velocity N x D float64; the scalars N values
+// of their own type), the resolved case as YAML text (config_yaml, N_chars uint8), the record of
 // the XDMF series (xdmf_series, uint8 text) and the scalars of CheckpointMeta as root attributes,
 // with a format version and a checksum of the particle data.
 #include <mpi.h>
@@ -19,9 +19,9 @@
 
 namespace uwx {
 
-/// Version of the file layout; read_checkpoint refuses files of a later version.
-/// 2: adds `next_dt` (format-1 files read as next_dt = 0).
-inline constexpr std::int64_t kCheckpointFormat = 2;
+/// Version of the file layout; read_checkpoint reads this version only. 3: the particle datasets
+/// and the checksum follow the field registry (core/particles.hpp).
+inline constexpr std::int64_t kCheckpointFormat = 3;
 
 /// A checkpoint that is missing, unreadable, corrupt or of another kind: bad input (exit code 2).
 /// The message names the file.

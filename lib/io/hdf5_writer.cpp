@@ -1,10 +1,12 @@
 #include "io/hdf5_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "io/hdf5_util.hpp"
@@ -36,11 +38,24 @@ hid_t native_type(ElemType t) {
   throw std::logic_error("native_type: unknown ElemType");
 }
 
+/// The element type of a field of type T in the field files.
+template <class T>
+constexpr ElemType elem_type() {
+  if constexpr (std::is_same_v<T, std::uint8_t>)
+    return ElemType::u8;
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return ElemType::u64;
+  else
+    return ElemType::f64;
+}
+
+template <int D>
 bool is_builtin_name(const std::string& name) {
-  for (const char* b : {"position", "velocity", "pressure", "density", "mass", "volume", "phase",
-                        "id", "rank", "connectivity"})
-    if (name == b) return true;
-  return false;
+  bool builtin = name == "rank" || name == "connectivity";
+  ParticleSet<D>::for_each_field([&](const auto& d) {
+    builtin = builtin || (d.info.output != FieldOutput::never && name == d.info.name);
+  });
+  return builtin;
 }
 
 /// First problem with this rank's input, or "" when it is fine.
@@ -48,14 +63,18 @@ template <int D>
 std::string local_input_error(const ParticleSet<D>& ps, double time, const ExtraFields& extra) {
   const std::size_t n = ps.n_owned;
   if (!std::isfinite(time)) return "time is not finite";
-  if (ps.x.size() < n || ps.v.size() < n || ps.p.size() < n || ps.rho.size() < n ||
-      ps.m.size() < n || ps.phase.size() < n || ps.id.size() < n)
+  bool short_array = false;
+  ParticleSet<D>::for_each_field([&](const auto& d) {
+    short_array = short_array || (d.info.output != FieldOutput::never && (ps.*d.member).size() < n);
+  });
+  if (short_array)
     return "n_owned = " + std::to_string(n) + " exceeds the size of a particle array";
   for (std::size_t k = 0; k < extra.size(); ++k) {
     const auto& [name, values] = extra[k];
     if (name.empty() || name.find_first_of("/\n\"<>&") != std::string::npos)
       return "extra field name '" + name + "' is empty or contains one of / \" < > & newline";
-    if (is_builtin_name(name)) return "extra field '" + name + "' clashes with a built-in dataset";
+    if (is_builtin_name<D>(name))
+      return "extra field '" + name + "' clashes with a built-in dataset";
     for (std::size_t j = 0; j < k; ++j)
       if (extra[j].first == name) return "extra field '" + name + "' is given twice";
     if (values.size() != n)
@@ -159,7 +178,8 @@ void write_dataset(hid_t file, const std::string& name, std::uint64_t global_n,
 
 template <int D>
 H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, double time, long step,
-                         MPI_Comm comm, const ExtraFields& extra) {
+                         MPI_Comm comm, const ExtraFields& extra,
+                         const std::vector<std::string>& requested) {
   validate_input(path, ps, time, step, extra, comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
@@ -190,22 +210,41 @@ H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, doub
       if (name != out.geometry && name != out.topology) out.attributes.push_back({name, ncomp, t});
     };
     const std::size_t n = ps.n_owned;
-    put(out.geometry, 3, ElemType::f64, pad_to_3<D>(ps.x, n).data());
-    put("velocity", 3, ElemType::f64, pad_to_3<D>(ps.v, n).data());
-    put("pressure", 1, ElemType::f64, ps.p.data());
-    put("density", 1, ElemType::f64, ps.rho.data());
-    // Mass and volume V = m/rho: what ParaView's SPH filters (SPH Volume Interpolator, SPH
-    // Plane Interpolator) weigh the particles by.
-    put("mass", 1, ElemType::f64, ps.m.data());
-    std::vector<double> volume(n);
-    for (std::size_t i = 0; i < n; ++i) volume[i] = ps.m[i] / ps.rho[i];
-    put("volume", 1, ElemType::f64, volume.data());
-    put("phase", 1, ElemType::u8, ps.phase.data());
-    put("id", 1, ElemType::u64, ps.id.data());
+    // The registry's fields in its order: `always` ones in their own type, then the rank and the
+    // connectivity, then the requested ones as float64.
+    ParticleSet<D>::for_each_field([&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      if (d.info.output != FieldOutput::always) return;
+      const auto& a = ps.*d.member;
+      if constexpr (std::is_same_v<T, Vec<D>>) {
+        put(d.member == &ParticleSet<D>::x ? out.geometry : d.info.name, 3, ElemType::f64,
+            pad_to_3<D>(a, n).data());
+      } else if (same_member(d.member, &ParticleSet<D>::vol)) {
+        // V = m/rho of the written state (the volume of the last density pass lags a step's
+        // continuity update): what ParaView's SPH filters (SPH Volume Interpolator, SPH Plane
+        // Interpolator) weigh the particles by.
+        std::vector<double> volume(n);
+        for (std::size_t i = 0; i < n; ++i) volume[i] = ps.m[i] / ps.rho[i];
+        put(d.info.name, 1, ElemType::f64, volume.data());
+      } else {
+        put(d.info.name, 1, elem_type<T>(), a.data());
+      }
+    });
     put("rank", 1, ElemType::i32, std::vector<std::int32_t>(n, rank).data());
     std::vector<std::int64_t> connectivity(n);
     std::iota(connectivity.begin(), connectivity.end(), static_cast<std::int64_t>(offset));
     put(out.topology, 1, ElemType::i64, connectivity.data());
+    ParticleSet<D>::for_each_field([&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      if constexpr (!std::is_same_v<T, Vec<D>>) {
+        if (d.info.output != FieldOutput::on_request) return;
+        if (std::find(requested.begin(), requested.end(), d.info.name) == requested.end()) return;
+        const auto& a = ps.*d.member;
+        std::vector<double> values(n);
+        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<double>(a[i]);
+        put(d.info.name, 1, ElemType::f64, values.data());
+      }
+    });
     for (const auto& [name, values] : extra) put(name, 1, ElemType::f64, values.data());
 
     file.close(where, "H5Fclose");
@@ -215,10 +254,10 @@ H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, doub
 }
 
 template H5Output write_fields_h5<1>(const std::string&, const ParticleSet<1>&, double, long,
-                                     MPI_Comm, const ExtraFields&);
+                                     MPI_Comm, const ExtraFields&, const std::vector<std::string>&);
 template H5Output write_fields_h5<2>(const std::string&, const ParticleSet<2>&, double, long,
-                                     MPI_Comm, const ExtraFields&);
+                                     MPI_Comm, const ExtraFields&, const std::vector<std::string>&);
 template H5Output write_fields_h5<3>(const std::string&, const ParticleSet<3>&, double, long,
-                                     MPI_Comm, const ExtraFields&);
+                                     MPI_Comm, const ExtraFields&, const std::vector<std::string>&);
 
 }  // namespace uwx

@@ -39,18 +39,20 @@ using ExtraFields = std::vector<std::pair<std::string, std::vector<double>>>;
 /// Write the owned particles of `ps` to the HDF5 file `path`, collectively over `comm` (every rank
 /// of `comm` must call it, with the same time, step and extra field names, in the same order).
 ///
-/// Datasets: position (N x 3 float64, padded with zeros for D < 3), velocity (N x 3 float64),
-/// pressure, density, mass, volume = mass/density (N float64), phase (N uint8), id (N uint64),
-/// rank (N int32, the writer),
-/// connectivity (N int64, 0..N-1, the XDMF Polyvertex topology), then each extra field (N
-/// float64). Root attributes: time (float64), step (int64), dimension (int32).
+/// Datasets: the registry's fields with FieldOutput::always (core/particles.hpp), in its order
+/// and their own type: position (N x 3 float64, padded with zeros for D < 3), velocity (N x 3
+/// float64), pressure, density, mass, volume = mass/density (N float64), phase (N uint8), id
+/// (N uint64); rank (N int32, the writer), connectivity (N int64, 0..N-1, the XDMF Polyvertex
+/// topology); the FieldOutput::on_request fields named in `requested` (N float64, registry
+/// order); then each extra field (N float64). Root attributes: time (float64), step (int64), dimension (int32).
 /// Particles appear rank by rank: rank r's slab starts at the sum of the owned counts of ranks < r.
 /// Throws std::runtime_error (naming file and dataset) on any HDF5 or file-system failure and
 /// std::invalid_argument on inconsistent input; both are raised on every rank when detected
 /// before the file is created.
 template <int D>
 H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, double time, long step,
-                         MPI_Comm comm, const ExtraFields& extra = {});
+                         MPI_Comm comm, const ExtraFields& extra = {},
+                         const std::vector<std::string>& requested = {});
 
 /// Collectively create dataset `name` in the open file `file` with global shape global_n (x ncomp
 /// when ncomp > 1) and element type `type` (an HDF5 native type, used in memory and in the file),

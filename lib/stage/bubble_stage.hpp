@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "bc/mirror_walls.hpp"
@@ -57,6 +58,8 @@ class BubbleStage {
   /// C_i = sum_gas V_j W_ij / sum_j V_j W_ij of the last evaluation's state (a contour C = 0.5
   /// in ParaView is the bubble surface; docs/input.md "Output files").
   ExtraFields output_fields() const;
+  /// The registry's on-request fields this stage writes: none (h, e are constant here).
+  static std::vector<std::string> requested_outputs() { return {}; }
 
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }

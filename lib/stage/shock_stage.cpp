@@ -434,19 +434,6 @@ EnergyBudget ShockStage<D, Kernel>::energy() const {
   return EnergyBudget{g[0], g[1], g[2], g[3]};
 }
 
-template <int D, class Kernel>
-ExtraFields ShockStage<D, Kernel>::output_fields() const {
-  const std::size_t n = ps_.n_owned;
-  ExtraFields f;
-  f.emplace_back("internal_energy", std::vector<double>(ps_.e.begin(), ps_.e.begin() + n));
-  f.emplace_back("smoothing_length", std::vector<double>(ps_.h.begin(), ps_.h.begin() + n));
-  f.emplace_back("sound_speed", std::vector<double>(ps_.c.begin(), ps_.c.begin() + n));
-  std::vector<double> mat(n);
-  for (std::size_t i = 0; i < n; ++i) mat[i] = ps_.mat[i];
-  f.emplace_back("material", std::move(mat));
-  return f;
-}
-
 template class ShockStage<1, GaussianKernel<1>>;
 template class ShockStage<1, WendlandC2Kernel<1>>;
 template class ShockStage<1, CubicSplineKernel<1>>;

@@ -17,6 +17,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "bc/mirror_walls.hpp"
@@ -67,9 +68,12 @@ class ShockStage {
   EnergyBudget energy() const;
   /// Pressure at the gauges from the last evaluation, and the time of that state (collective).
   GaugeReading read_pressure(const std::vector<GaugePoint>& gauges) const;
-  /// Output fields besides those every stage writes: internal energy, smoothing length,
-  /// sound speed, material index.
-  ExtraFields output_fields() const;
+  /// Output fields besides those every stage writes: none computed here.
+  ExtraFields output_fields() const { return {}; }
+  /// The registry's on-request fields this stage writes: what it evolves per particle.
+  static std::vector<std::string> requested_outputs() {
+    return {"internal_energy", "smoothing_length", "sound_speed", "material"};
+  }
 
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }

@@ -180,7 +180,8 @@ std::string adopt_field_files(std::vector<XdmfStep>& steps, const std::string& f
 
 /// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
 template <int D>
-constexpr double kHaloBytesPerGhost = sizeof(PackedParticle<D>) + sizeof(PackedRefresh);
+constexpr double kHaloBytesPerGhost =
+    sizeof(PackedParticle<D>) + packed_bytes<decltype(kRefreshedFields<D>)>();
 
 /// The stage's diagnostics CSV: front.csv (bubble stage, output.dam_front) or energy.csv (shock
 /// stage, output.energy).
@@ -304,10 +305,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   auto write_output = [&]() {
     const std::string h5 =
         (out / strfmt("%s_%06ld.h5", cfg.name.c_str(), sched.out_index++)).string();
-    ExtraFields extra;
-    extra = stage.output_fields();
     const H5Output content =
-        write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm, extra);
+        write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm,
+                        stage.output_fields(), Stage::requested_outputs());
     series.add_step(stage.time(), h5, content);
     sched.last_out_t = stage.time();
   };

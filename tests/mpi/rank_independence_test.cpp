@@ -137,7 +137,8 @@ std::vector<PackedParticle<D>> run(const char* text, long steps, MPI_Comm comm, 
   std::vector<PackedParticle<D>> all(rank == 0 ? total / sizeof(PackedParticle<D>) : 0);
   MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0,
               comm);
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  const auto id = [](const PackedParticle<D>& q) { return packed_value(q, &ParticleSet<D>::id); };
+  std::sort(all.begin(), all.end(), [&](const auto& a, const auto& b) { return id(a) < id(b); });
   return all;
 }
 
@@ -158,10 +159,13 @@ void expect_rank_independent(const char* text, long steps) {
     std::size_t differ = 0;
     double dx_max = 0;
     for (std::size_t k = 0; k < ser.size(); ++k) {
-      ASSERT_EQ(par[k].id, ser[k].id);
+      ASSERT_EQ(packed_value(par[k], &ParticleSet<D>::id),
+                packed_value(ser[k], &ParticleSet<D>::id));
       const bool same = std::memcmp(&par[k], &ser[k], sizeof(PackedParticle<D>)) == 0;
       differ += !same;
-      for (int d = 0; d < D; ++d) dx_max = std::max(dx_max, std::abs(par[k].x[d] - ser[k].x[d]));
+      const Vec<D> xp = packed_value(par[k], &ParticleSet<D>::x);
+      const Vec<D> xs = packed_value(ser[k], &ParticleSet<D>::x);
+      for (int d = 0; d < D; ++d) dx_max = std::max(dx_max, std::abs(xp[d] - xs[d]));
     }
     std::printf(
         "%dD, %d ranks vs 1, %ld steps, %zu particles (%llu migrations, %llu "

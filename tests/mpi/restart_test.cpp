@@ -103,7 +103,8 @@ std::vector<PackedParticle<D>> gather_sorted(const ParticleSet<D>& ps, MPI_Comm 
   std::vector<PackedParticle<D>> all(rank_of(comm) == 0 ? total / sizeof(PackedParticle<D>) : 0);
   MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0,
               comm);
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  const auto id = [](const PackedParticle<D>& q) { return packed_value(q, &ParticleSet<D>::id); };
+  std::sort(all.begin(), all.end(), [&](const auto& a, const auto& b) { return id(a) < id(b); });
   return all;
 }
 
