@@ -5,6 +5,7 @@
 #include <numeric>
 #include <utility>
 
+#include "core/dispatch.hpp"
 #include "eos/cavitation.hpp"
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
@@ -17,21 +18,18 @@
 
 namespace uwx {
 
+template <>
+struct Alternatives<ViscosityModel> {
+  static constexpr std::array values{ViscosityModel::hu_adams, ViscosityModel::monaghan,
+                                     ViscosityModel::none};
+};
+
 template <int D, class Kernel>
 BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
-    : cfg_(cfg),
-      comm_(comm),
+    : Core(cfg, comm, Kernel::support * cfg.h()),
       h_(cfg.h()),
-      support_(Kernel::support * cfg.h()),
       eps2h2_(cfg.av_epsilon * cfg.av_epsilon * cfg.h() * cfg.h()),
       kernel_(cfg.h()),
-      domain_{make_vec<D>(cfg.lo), make_vec<D>(cfg.hi)},
-      grid_box_(grown(domain_, support_)),
-      walls_(domain_, cfg.walls, support_),
-      // Halo range: the support plus the farthest a particle moves between migrations (one
-      // step: dt |u| <= cfl h).
-      decomp_(domain_, support_ + cfg.cfl * cfg.h(), cfg.rebalance_threshold, comm),
-      gravity_(make_vec<D>(cfg.gravity)),
       multiphase_(cfg.multiphase()),
       sigma_(cfg.surface_tension) {
   for (const auto& m : cfg.materials) {
@@ -116,11 +114,9 @@ void BubbleStage<D, Kernel>::init_particles() {
       ++next_id;
     });
   }
-  ps_.n_owned = ps_.size();
-  n_global_ = next_id;
   // Every rank made every site; rank 0's copy cuts the domain (equal weights), then each rank
   // keeps the sites in its own box.
-  keep_own_sites(decomp_, ps_);
+  this->keep_own_sites();
 }
 
 template <int D, class Kernel>
@@ -179,27 +175,6 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
 }
 
 template <int D, class Kernel>
-StageState BubbleStage<D, Kernel>::save_state() const {
-  StageState s = collect_stage_state(t_, step_, first_dt_, counters_, comm_);
-  s.next_dt = next_dt_;
-  return s;
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
-  restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
-                comm_);
-  next_dt_ = state.next_dt;
-  eval_t_ = t_;
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::rebalance_if_needed() {
-  migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
-                        timers_, comm_);
-}
-
-template <int D, class Kernel>
 void BubbleStage<D, Kernel>::density_pass() {
   const std::size_t n = ps_.n_owned;
   if (cfg_.density == DensityModel::continuity) {
@@ -209,11 +184,10 @@ void BubbleStage<D, Kernel>::density_pass() {
   // Hu & Adams (2006) number density: sigma_i = sum_j W_ij, V_i = 1/sigma_i (thesis 2.22-2.24).
   // The neighbours found here are kept for the passes after it (nbr/neighbour_list.hpp).
   const double r2max = kernel_.radius2;
-  std::uint64_t visits = 0;
   nbrs_.reset(n);
-  for (const std::uint32_t i : cells_.sorted()) {
-    if (i >= n) continue;
+  this->for_each_owned([&](std::uint32_t i) {
     double sigma = 0.0;
+    std::uint64_t visits = 0;
     nbrs_.begin(i);
     cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t j, const Vec<D>&, double r2) {
       sigma += kernel_.w_r2(r2);
@@ -223,8 +197,8 @@ void BubbleStage<D, Kernel>::density_pass() {
     nbrs_.end(i);
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
-  }
-  counters_.neighbour_visits += visits;
+    return visits;
+  });
 }
 
 template <int D, class Kernel>
@@ -232,15 +206,14 @@ void BubbleStage<D, Kernel>::colour_gradient_pass() {
   // Adami et al. 2010 eqs. 9 and 13 (phys/surface_tension.hpp); C = 1 in the gas.
   const std::size_t n = ps_.n_owned;
   const double threshold = 0.01 / h_;
-  std::uint64_t visits = 0;
   grad_c_.assign(n, Vec<D>::Zero());
   normal_.assign(ps_.size(), Vec<D>::Zero());
-  for (const std::uint32_t i : cells_.sorted()) {
-    if (i >= n) continue;
+  this->for_each_owned([&](std::uint32_t i) {
     const std::uint8_t ph_i = ps_.phase[i];
     const double ci = ph_i == static_cast<std::uint8_t>(Phase::gas) ? 1.0 : 0.0;
     const double vol_i2 = ps_.vol[i] * ps_.vol[i], rho_i = ps_.rho[i];
     Vec<D> g = Vec<D>::Zero();
+    std::uint64_t visits = 0;
     nbrs_.for_each(i, ps_.x, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       if (ps_.phase[j] == ph_i) return;  // Ctilde_ij - C_i = 0
@@ -250,8 +223,8 @@ void BubbleStage<D, Kernel>::colour_gradient_pass() {
     grad_c_[i] = g / ps_.vol[i];
     const double norm = grad_c_[i].norm();
     if (norm > threshold) normal_[i] = grad_c_[i] / norm;
-  }
-  counters_.neighbour_visits += visits;
+    return visits;
+  });
 }
 
 template <int D, class Kernel>
@@ -263,89 +236,81 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
   const double h = h_, eps2h2 = eps2h2_;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
   const double isf = cfg_.interface_sharpness, sigma = sigma_;
-  std::uint64_t visits = 0;
   acc_.resize(n);
   drho_.resize(n);
   const auto& x = ps_.x;
   const auto& v = ps_.v;
-  for (const std::uint32_t i : cells_.sorted()) {
-    if (i >= n) continue;
-    const Vec<D> vi = v[i];
-    const double vol_i2 = ps_.vol[i] * ps_.vol[i];
-    const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // DESIGN.md §4: background
-    const double eta_i = eta_[ps_.mat[i]], rho_i = ps_.rho[i], c_i = ps_.c[i];
-    Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
-    Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
-    double div = 0.0;
-    [[maybe_unused]] const std::uint8_t ph_i = ps_.phase[i];
-    [[maybe_unused]] const double abs_pv_i = std::abs(ps_.p[i]) * vol_i2;
-    [[maybe_unused]] double kappa_num = 0.0, kappa_den = 0.0;
-    [[maybe_unused]] const bool has_normal = SurfaceTension && normal_[i].squaredNorm() > 0;
-    const std::uint64_t visits_before = visits;
-    const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
-      ++visits;
-      const double fac = kernel_.fac_r2(r2);
-      const double vol_j2 = ps_.vol[j] * ps_.vol[j];
-      force += hu_adams_pressure_force<D>(pv_i, (ps_.p[j] - p_momentum) * vol_j2, fac, xij);
-      const Vec<D> vij = vi - v[j];
-      if constexpr (VM == ViscosityModel::hu_adams)
-        force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vol_i2, vol_j2, fac, r2, eps2h2,
-                                           vij);
-      if constexpr (VM == ViscosityModel::monaghan) {
-        const double pi = monaghan_pi(vij.dot(xij), r2, h, eps2h2, 0.5 * (c_i + ps_.c[j]),
-                                      0.5 * (rho_i + ps_.rho[j]), alpha, beta);
-        av -= (ps_.m[j] * pi * fac) * xij;
-      }
-      if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
-      if constexpr (Interface)
-        if (ps_.phase[j] != ph_i)
-          force +=
-              interface_sharpness_force<D>(isf, abs_pv_i, std::abs(ps_.p[j]) * vol_j2, fac, xij);
-      if constexpr (SurfaceTension)
-        if (has_normal && normal_[j].squaredNorm() > 0)
-          curvature_terms<D>(normal_[i], normal_[j], ps_.vol[j], fac, r2, xij, kappa_num,
-                             kappa_den);
-    };
-    // The summation density's pass has found the neighbours; the continuity density has none.
-    if constexpr (Continuity)
-      cells_.for_each_neighbour(x[i], r2max, pair);
-    else
-      nbrs_.for_each(i, x, pair);
-    if constexpr (SurfaceTension)
-      if (kappa_den > 0) {
-        const double kappa = D * kappa_num / kappa_den;      // Adami et al. 2010 eq. 14
-        force += (ps_.vol[i] * sigma * kappa) * grad_c_[i];  // Adami et al. 2010 eq. 16
-      }
-    ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before);
-    acc_[i] = force / ps_.m[i] + av + gravity_;
-    drho_[i] = Continuity ? rho_i * div : 0.0;
-  }
-  counters_.neighbour_visits += visits;
+  this->for_each_owned_costed(
+      [&](std::uint32_t i) {
+        std::uint64_t visits = 0;
+        const Vec<D> vi = v[i];
+        const double vol_i2 = ps_.vol[i] * ps_.vol[i];
+        const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // DESIGN.md §4: background
+        const double eta_i = eta_[ps_.mat[i]], rho_i = ps_.rho[i], c_i = ps_.c[i];
+        Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
+        Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
+        double div = 0.0;
+        [[maybe_unused]] const std::uint8_t ph_i = ps_.phase[i];
+        [[maybe_unused]] const double abs_pv_i = std::abs(ps_.p[i]) * vol_i2;
+        [[maybe_unused]] double kappa_num = 0.0, kappa_den = 0.0;
+        [[maybe_unused]] const bool has_normal = SurfaceTension && normal_[i].squaredNorm() > 0;
+        const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+          ++visits;
+          const double fac = kernel_.fac_r2(r2);
+          const double vol_j2 = ps_.vol[j] * ps_.vol[j];
+          force += hu_adams_pressure_force<D>(pv_i, (ps_.p[j] - p_momentum) * vol_j2, fac, xij);
+          const Vec<D> vij = vi - v[j];
+          if constexpr (VM == ViscosityModel::hu_adams)
+            force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vol_i2, vol_j2, fac, r2,
+                                               eps2h2, vij);
+          if constexpr (VM == ViscosityModel::monaghan) {
+            const double pi = monaghan_pi(vij.dot(xij), r2, h, eps2h2, 0.5 * (c_i + ps_.c[j]),
+                                          0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+            av -= (ps_.m[j] * pi * fac) * xij;
+          }
+          if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
+          if constexpr (Interface)
+            if (ps_.phase[j] != ph_i)
+              force += interface_sharpness_force<D>(isf, abs_pv_i, std::abs(ps_.p[j]) * vol_j2, fac,
+                                                    xij);
+          if constexpr (SurfaceTension)
+            if (has_normal && normal_[j].squaredNorm() > 0)
+              curvature_terms<D>(normal_[i], normal_[j], ps_.vol[j], fac, r2, xij, kappa_num,
+                                 kappa_den);
+        };
+        // The summation density's pass has found the neighbours; the continuity density has none.
+        if constexpr (Continuity)
+          cells_.for_each_neighbour(x[i], r2max, pair);
+        else
+          nbrs_.for_each(i, x, pair);
+        if constexpr (SurfaceTension)
+          if (kappa_den > 0) {
+            const double kappa = D * kappa_num / kappa_den;      // Adami et al. 2010 eq. 14
+            force += (ps_.vol[i] * sigma * kappa) * grad_c_[i];  // Adami et al. 2010 eq. 16
+          }
+        acc_[i] = force / ps_.m[i] + av + gravity_;
+        drho_[i] = Continuity ? rho_i * div : 0.0;
+        return visits;
+      },
+      0);
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::force_pass() {
-  const bool cont = cfg_.density == DensityModel::continuity;
-  // One phase: <VM, continuity?, false, false>; a liquid and a gas (summation density, see the
-  // config): <VM, false, true, surface tension?>.
-  const auto run = [&]<ViscosityModel VM>() {
-    if (!multiphase_)
-      cont ? force_pass_impl<VM, true, false, false>() : force_pass_impl<VM, false, false, false>();
-    else
-      sigma_ > 0 ? force_pass_impl<VM, false, true, true>()
-                 : force_pass_impl<VM, false, true, false>();
-  };
-  switch (cfg_.viscosity) {
-    case ViscosityModel::hu_adams:
-      run.template operator()<ViscosityModel::hu_adams>();
-      break;
-    case ViscosityModel::monaghan:
-      run.template operator()<ViscosityModel::monaghan>();
-      break;
-    case ViscosityModel::none:
-      run.template operator()<ViscosityModel::none>();
-      break;
+  if (sigma_ > 0) {  // the normals of the curvature: Adami et al. 2010
+    colour_gradient_pass();
+    decomp_.halo().refresh_field(normal_, comm_);
+    this->walls_.refresh_vectors(normal_, this->ghost_src_, this->ghost_axes_);
   }
+  // One phase: the continuity density or the summation's; a liquid and a gas (summation
+  // density, see the config): the interface force, with surface tension or without.
+  const bool cont = cfg_.density == DensityModel::continuity;
+  dispatch(
+      [&]<ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>() {
+        if constexpr (!(Continuity && Interface) && (Interface || !SurfaceTension))
+          force_pass_impl<VM, Continuity, Interface, SurfaceTension>();
+      },
+      cfg_.viscosity, !multiphase_ && cont, multiphase_, multiphase_ && sigma_ > 0);
 }
 
 template <int D, class Kernel>
@@ -359,32 +324,6 @@ void BubbleStage<D, Kernel>::eos_pass() {
     cut_count += cut ? 1 : 0;
   }
   cavitating_ = cut_count;
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::evaluate() {
-  const double t0 = MPI_Wtime();
-  ps_.clear_ghosts();
-  decomp_.halo().exchange(ps_, comm_);  // foreign particles near this rank's box
-  timers_.halo_ghosts += decomp_.halo().ghost_count();
-  const double t1 = MPI_Wtime();
-  walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
-  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-  density_pass();
-  eos_pass();
-  const double t2 = MPI_Wtime();
-  decomp_.halo().refresh(ps_, comm_);
-  const double t3 = MPI_Wtime();
-  walls_.refresh(ps_, ghost_src_);
-  if (sigma_ > 0) {
-    colour_gradient_pass();
-    decomp_.halo().refresh_field(normal_, comm_);
-    walls_.refresh_vectors(normal_, ghost_src_, ghost_axes_);
-  }
-  force_pass();
-  ++counters_.evaluations;
-  timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
-  timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
 }
 
 template <int D, class Kernel>
@@ -434,88 +373,6 @@ DtLimits BubbleStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
                          DtFactors{cfg.viscous_factor, cfg.cfl, cfg.force_factor});
   l.capillary = capillary_dt(cfg.h(), rho_min, cfg.surface_tension);
   return l;
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::reorder() {
-  ps_.clear_ghosts();
-  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-  ps_.permute_owned(cells_.sorted());
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::check_state() const {
-  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
-}
-
-template <int D, class Kernel>
-void BubbleStage<D, Kernel>::throw_dt_collapse(double dt) const {
-  uwx::throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
-}
-
-template <int D, class Kernel>
-double BubbleStage<D, Kernel>::step() {
-  rebalance_if_needed();
-  if (step_ % cfg_.reorder_every == 0) reorder();
-  return cfg_.scheme == TimeScheme::position_verlet ? step_position_verlet()
-                                                    : step_predictor_corrector();
-}
-
-template <int D, class Kernel>
-double BubbleStage<D, Kernel>::step_predictor_corrector() {
-  const bool cont = cfg_.density == DensityModel::continuity;
-  eval_t_ = t_;
-  evaluate();  // density, pressure and a^n at x^n
-  dt_limits_ = compute_dt();
-  const double dt = dt_limits_.dt();
-  if (step_ == 0) first_dt_ = dt;
-  if (!(dt >= 1e-4 * first_dt_)) throw_dt_collapse(dt);
-  start_.save(ps_);
-  advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  eval_t_ = t_ + 0.5 * dt;
-  evaluate();                                              // at x^{n+1/2}
-  advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  t_ += dt;
-  ++step_;
-  check_state();
-  return dt;
-}
-
-template <int D, class Kernel>
-double BubbleStage<D, Kernel>::step_position_verlet() {
-  // Drift-kick-drift (position Verlet, Hairer, Lubich & Wanner 2003 eq. I.1.17 with the roles of
-  // x and v as there): x* = x^n + dt/2 v^n, v^{n+1} = v^n + dt a(x*, v^n),
-  // x^{n+1} = x* + dt/2 v^{n+1}. One evaluation per step; the summation density follows x*;
-  // the viscous terms see v^n (first order in them only). dt comes from the last evaluation's
-  // c, |a| and the current |u|; the first step (and a restart from a format-1 checkpoint)
-  // evaluates at x^n for it.
-  if (!(next_dt_ > 0)) {
-    eval_t_ = t_;
-    evaluate();
-    next_dt_ = compute_dt().dt();
-  }
-  const double dt = next_dt_;
-  if (step_ == 0) first_dt_ = dt;
-  if (!(dt >= 1e-4 * first_dt_)) throw_dt_collapse(dt);
-  start_.save(ps_);
-  const std::size_t n = ps_.n_owned;
-  for (std::size_t i = 0; i < n; ++i) ps_.x[i] += (0.5 * dt) * ps_.v[i];
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  eval_t_ = t_ + 0.5 * dt;
-  evaluate();  // at x*
-  for (std::size_t i = 0; i < n; ++i) {
-    ps_.v[i] += dt * acc_[i];
-    ps_.x[i] += (0.5 * dt) * ps_.v[i];
-  }
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  dt_limits_ = compute_dt();
-  next_dt_ = dt_limits_.dt();
-  t_ += dt;
-  ++step_;
-  check_state();
-  return dt;
 }
 
 template <int D, class Kernel>

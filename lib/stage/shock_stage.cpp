@@ -6,6 +6,7 @@
 #include <utility>
 #include <variant>
 
+#include "core/dispatch.hpp"
 #include "kernel/kernel.hpp"
 #include "phys/continuity.hpp"
 #include "phys/energy.hpp"
@@ -41,16 +42,9 @@ const JwlEos* explosive(const Eos& eos) {
 
 template <int D, class Kernel>
 ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
-    : cfg_(cfg),
-      comm_(comm),
+    : Core(cfg, comm, Kernel::support * cfg.h()),
       kappa_(cfg.h_over_spacing),
       h_max_(cfg.h()),
-      support_(Kernel::support * cfg.h()),
-      domain_{make_vec<D>(cfg.lo), make_vec<D>(cfg.hi)},
-      grid_box_(grown(domain_, support_)),
-      walls_(domain_, cfg.walls, support_),
-      decomp_(domain_, support_ + cfg.cfl * cfg.h(), cfg.rebalance_threshold, comm),
-      gravity_(make_vec<D>(cfg.gravity)),
       det_point_(make_vec<D>(cfg.detonation_point)),
       geometry_(D == 1 ? cfg.geometry : Geometry::planar) {
   for (const auto& m : cfg.materials) {
@@ -83,23 +77,9 @@ void ShockStage<D, Kernel>::init_particles() {
     ps_.key[i] = next_id * 32;
     ++next_id;
   });
-  ps_.n_owned = ps_.size();
-  n_global_ = next_id;
-  keep_own_sites(decomp_, ps_);
+  this->keep_own_sites();
   if (cfg_.detonation == DetonationMode::instantaneous) burn();
   eos_pass();
-}
-
-template <int D, class Kernel>
-StageState ShockStage<D, Kernel>::save_state() const {
-  return collect_stage_state(t_, step_, first_dt_, counters_, comm_);
-}
-
-template <int D, class Kernel>
-void ShockStage<D, Kernel>::restore_state(ParticleSet<D> owned, const StageState& state) {
-  restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
-                comm_);
-  eval_t_ = t_;
 }
 
 template <int D, class Kernel>
@@ -139,7 +119,7 @@ double ShockStage<D, Kernel>::burn_fraction(std::size_t i, const JwlEos& j) cons
 }
 
 template <int D, class Kernel>
-void ShockStage<D, Kernel>::update_h_and_support() {
+void ShockStage<D, Kernel>::prepare_evaluation() {
   // h_i = h0 (rho0/rho_i)^(1/D), from the density the particle has now (continuity: this
   // evaluation's; summation: the last evaluation's).
   double local = 0.0;
@@ -149,11 +129,10 @@ void ShockStage<D, Kernel>::update_h_and_support() {
     local = std::max(local, ps_.h[i]);
   }
   MPI_Allreduce(&local, &h_max_, 1, MPI_DOUBLE, MPI_MAX, comm_);
-  support_ = Kernel::support * h_max_;  // the largest support: radius * max h_ij = radius * max h
-  grid_box_ = grown(domain_, support_);
-  walls_ = MirrorWalls<D>(domain_, cfg_.walls, support_);
-  // Halo range: the support plus the farthest a particle moves in a step (dt |u| <= cfl h).
-  decomp_.set_range(support_ + cfg_.cfl * h_max_);
+  // The largest support: radius * max h_ij = radius * max h. Halo range: the support plus the
+  // farthest a particle moves in a step (dt |u| <= cfl h).
+  const double support = Kernel::support * h_max_;
+  this->set_support(support, support + cfg_.cfl * h_max_);
 }
 
 template <int D, class Kernel>
@@ -165,12 +144,11 @@ void ShockStage<D, Kernel>::density_pass() {
   }
   // Summation density with h_ij (thesis eqs. 2.22-2.24): sigma_i = sum_j W(r_ij, h_ij).
   const double K = Kernel::support;
-  std::uint64_t visits = 0;
-  for (const std::uint32_t i : cells_.sorted()) {
-    if (i >= n) continue;
+  this->for_each_owned([&](std::uint32_t i) {
     const double hi = ps_.h[i];
     const double rq = K * 0.5 * (hi + h_max_);
     double sigma = 0.0;
+    std::uint64_t visits = 0;
     cells_.for_each_neighbour(ps_.x[i], rq * rq, [&](std::uint32_t j, const Vec<D>&, double r2) {
       const double w = kernel_.w(r2, 0.5 * (hi + ps_.h[j]));
       if (w == 0.0) return;
@@ -179,8 +157,8 @@ void ShockStage<D, Kernel>::density_pass() {
     });
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;
-  }
-  counters_.neighbour_visits += visits;
+    return visits;
+  });
 }
 
 template <int D, class Kernel>
@@ -216,7 +194,6 @@ void ShockStage<D, Kernel>::force_pass_impl() {
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
   const int a = geometry_exponent(geometry_);
   const double r_min = 1e-3 * cfg_.spacing;
-  std::uint64_t visits = 0;
   acc_.resize(n);
   drho_.resize(n);
   de_.resize(n);
@@ -227,98 +204,70 @@ void ShockStage<D, Kernel>::force_pass_impl() {
     const double r = std::max(std::abs(x[k][0]), r_min);
     return a == 2 ? r * r : r;
   };
-  for (const std::uint32_t i : cells_.sorted()) {
-    if (i >= n) continue;
-    const Vec<D> vi = v[i];
-    const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
-    const double w_i = Curved ? weight(i) : 1.0;
-    const double pv_i = w_i * ps_.p[i] * ps_.vol[i] * ps_.vol[i];
-    const double rq = K * 0.5 * (hi + h_max_);
-    Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure (2.25)
-    Vec<D> av = Vec<D>::Zero();     // dv_i/dt from the Monaghan viscosity (2.26)
-    double work = 0.0;              // m_i de_i/dt from pressure (2.25)
-    double heat = 0.0;              // de_i/dt from the viscosity
-    double div = 0.0, phi_max = 0.0;
-    const std::uint64_t visits_before = visits;
-    cells_.for_each_neighbour(x[i], rq * rq, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
-      const double hij = 0.5 * (hi + ps_.h[j]);
-      const double fac = kernel_.fac(r2, hij);
-      if (fac == 0.0) return;  // outside the pair's support (or the particle itself)
-      ++visits;
-      const double w_j = Curved ? weight(j) : 1.0;
-      const double pv = pv_i + w_j * ps_.p[j] * ps_.vol[j] * ps_.vol[j];
-      const Vec<D> vij = vi - v[j];
-      const double vx = vij.dot(xij);
-      force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
-      work += pressure_work_term(pv, fac, vx);
-      if constexpr (Viscous) {
-        const double eps2h2 = eps2 * hij * hij;
-        const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
-                                      0.5 * (rho_i + ps_.rho[j]), alpha, beta);
-        if (pi != 0.0) {
-          const double mj = Curved ? ps_.m[j] * 0.5 * (w_i + w_j) / w_i : ps_.m[j];
-          av -= (mj * pi * fac) * xij;
-          heat += viscous_heating_term(mj, pi, fac, vx);
-          phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
+  this->for_each_owned_costed(
+      [&](std::uint32_t i) {
+        const Vec<D> vi = v[i];
+        const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
+        const double w_i = Curved ? weight(i) : 1.0;
+        const double pv_i = w_i * ps_.p[i] * ps_.vol[i] * ps_.vol[i];
+        const double rq = K * 0.5 * (hi + h_max_);
+        Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure (2.25)
+        Vec<D> av = Vec<D>::Zero();     // dv_i/dt from the Monaghan viscosity (2.26)
+        double work = 0.0;              // m_i de_i/dt from pressure (2.25)
+        double heat = 0.0;              // de_i/dt from the viscosity
+        double div = 0.0, phi_max = 0.0;
+        std::uint64_t visits = 0;
+        cells_.for_each_neighbour(
+            x[i], rq * rq, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+              const double hij = 0.5 * (hi + ps_.h[j]);
+              const double fac = kernel_.fac(r2, hij);
+              if (fac == 0.0) return;  // outside the pair's support (or the particle itself)
+              ++visits;
+              const double w_j = Curved ? weight(j) : 1.0;
+              const double pv = pv_i + w_j * ps_.p[j] * ps_.vol[j] * ps_.vol[j];
+              const Vec<D> vij = vi - v[j];
+              const double vx = vij.dot(xij);
+              force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
+              work += pressure_work_term(pv, fac, vx);
+              if constexpr (Viscous) {
+                const double eps2h2 = eps2 * hij * hij;
+                const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
+                                              0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+                if (pi != 0.0) {
+                  const double mj = Curved ? ps_.m[j] * 0.5 * (w_i + w_j) / w_i : ps_.m[j];
+                  av -= (mj * pi * fac) * xij;
+                  heat += viscous_heating_term(mj, pi, fac, vx);
+                  phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
+                }
+              }
+              if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
+            });
+        acc_[i] = force / (w_i * ps_.m[i]) + av + gravity_;
+        de_[i] = work / (w_i * ps_.m[i]) + heat;
+        drho_[i] = Continuity ? rho_i * div : 0.0;
+        if constexpr (Curved) {
+          // The curvature parts: div u = du/dr + a u/r, -(1/rho) dp/dr = -(1/(w rho)) d(w p)/dr
+          // + a p/(rho r) (the hoop term).
+          const double r_i = std::max(x[i][0], r_min);
+          const double p_rho_r = ps_.p[i] / (rho_i * r_i);
+          acc_[i][0] += a * p_rho_r;
+          de_[i] -= a * p_rho_r * vi[0];
+          if constexpr (Continuity) drho_[i] -= a * rho_i * vi[0] / r_i;
         }
-      }
-      if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
-    });
-    acc_[i] = force / (w_i * ps_.m[i]) + av + gravity_;
-    de_[i] = work / (w_i * ps_.m[i]) + heat;
-    drho_[i] = Continuity ? rho_i * div : 0.0;
-    if constexpr (Curved) {
-      // The curvature parts: div u = du/dr + a u/r, -(1/rho) dp/dr = -(1/(w rho)) d(w p)/dr
-      // + a p/(rho r) (the hoop term).
-      const double r_i = std::max(x[i][0], r_min);
-      const double p_rho_r = ps_.p[i] / (rho_i * r_i);
-      acc_[i][0] += a * p_rho_r;
-      de_[i] -= a * p_rho_r * vi[0];
-      if constexpr (Continuity) drho_[i] -= a * rho_i * vi[0] / r_i;
-    }
-    phi_max_[i] = phi_max;
-    ps_.cost[i] = static_cast<std::uint32_t>(visits - visits_before) + 1;  // + 1: itself
-  }
-  counters_.neighbour_visits += visits;
+        phi_max_[i] = phi_max;
+        return visits;
+      },
+      1);  // + 1: the particle itself
 }
 
 template <int D, class Kernel>
 void ShockStage<D, Kernel>::force_pass() {
-  const bool cont = cfg_.density == DensityModel::continuity;
-  const bool visc = cfg_.viscosity == ViscosityModel::monaghan;
-  if (geometry_ != Geometry::planar) {
-    if (cont)
-      visc ? force_pass_impl<true, true, true>() : force_pass_impl<true, false, true>();
-    else
-      visc ? force_pass_impl<false, true, true>() : force_pass_impl<false, false, true>();
-    return;
-  }
-  if (cont)
-    visc ? force_pass_impl<true, true, false>() : force_pass_impl<true, false, false>();
-  else
-    visc ? force_pass_impl<false, true, false>() : force_pass_impl<false, false, false>();
-}
-
-template <int D, class Kernel>
-void ShockStage<D, Kernel>::evaluate() {
-  const double t0 = MPI_Wtime();
-  ps_.clear_ghosts();
-  update_h_and_support();
-  decomp_.halo().exchange(ps_, comm_);  // carries h
-  timers_.halo_ghosts += decomp_.halo().ghost_count();
-  const double t1 = MPI_Wtime();
-  walls_.make_ghosts(ps_, ghost_src_);
-  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-  density_pass();
-  eos_pass();
-  const double t2 = MPI_Wtime();
-  decomp_.halo().refresh(ps_, comm_);
-  const double t3 = MPI_Wtime();
-  walls_.refresh(ps_, ghost_src_);
-  force_pass();
-  ++counters_.evaluations;
-  timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
-  timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
+  dispatch(
+      [&]<bool Continuity, bool Viscous, bool Curved>() {
+        force_pass_impl<Continuity, Viscous, Curved>();
+      },
+      cfg_.density == DensityModel::continuity, cfg_.viscosity == ViscosityModel::monaghan,
+      geometry_ != Geometry::planar);
 }
 
 template <int D, class Kernel>
@@ -358,14 +307,19 @@ DtLimits ShockStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
 }
 
 template <int D, class Kernel>
-void ShockStage<D, Kernel>::reorder() {
-  ps_.clear_ghosts();
-  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-  ps_.permute_owned(cells_.sorted());
+void ShockStage<D, Kernel>::save_step_start() {
+  const std::size_t n = ps_.n_owned;
+  e_start_.assign(ps_.e.begin(), ps_.e.begin() + n);
+  m_start_.assign(ps_.m.begin(), ps_.m.begin() + n);
 }
 
 template <int D, class Kernel>
-void ShockStage<D, Kernel>::rescale_line_masses() {
+void ShockStage<D, Kernel>::advance_extra(double frac_dt) {
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) ps_.e[i] = e_start_[i] + frac_dt * de_[i];
+}
+
+template <int D, class Kernel>
+void ShockStage<D, Kernel>::after_move() {
   if (geometry_ == Geometry::planar) return;
   const double r_min = 1e-3 * cfg_.spacing;
   for (std::size_t i = 0; i < ps_.n_owned; ++i)
@@ -374,45 +328,11 @@ void ShockStage<D, Kernel>::rescale_line_masses() {
 }
 
 template <int D, class Kernel>
-double ShockStage<D, Kernel>::step() {
-  migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
-                        timers_, comm_);
-  if (step_ % cfg_.reorder_every == 0) reorder();
-  burn();
-  const bool cont = cfg_.density == DensityModel::continuity;
-  const std::size_t n = ps_.n_owned;
-  eval_t_ = t_;
-  evaluate();
-  dt_limits_ = compute_dt();
-  const double dt = dt_limits_.dt();
-  if (step_ == 0) first_dt_ = dt;
-  if (!(dt >= 1e-4 * first_dt_))
-    uwx::throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
-  start_.save(ps_);
-  e_start_.assign(ps_.e.begin(), ps_.e.begin() + n);
-  m_start_.assign(ps_.m.begin(), ps_.m.begin() + n);
-  advance_from_start(ps_, start_, acc_, drho_, cont, 0.5 * dt);  // thesis eq. 2.34
-  for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + 0.5 * dt * de_[i];
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  rescale_line_masses();
-  eval_t_ = t_ + 0.5 * dt;
-  evaluate();
-  advance_from_start(ps_, start_, acc_, drho_, cont, dt);  // thesis eq. 2.35
-  for (std::size_t i = 0; i < n; ++i) ps_.e[i] = e_start_[i] + dt * de_[i];
-  counters_.wall_putbacks += walls_.enforce(ps_);
-  rescale_line_masses();
-  t_ += dt;
-  ++step_;
-  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
-  return dt;
-}
-
-template <int D, class Kernel>
 GaugeReading ShockStage<D, Kernel>::read_pressure(const std::vector<GaugePoint>& gauges) const {
   // Each particle's own h (the gauge point has none): W(x - x_j, h_j).
   return {eval_t_,
           read_gauges<D>(
-              gauges, cells_, support_ * support_, ps_.vol, ps_.p,
+              gauges, cells_, this->support_ * this->support_, ps_.vol, ps_.p,
               [this](const Vec<D>& x) { return decomp_.owner(x); },
               [this](std::uint32_t j, double r2) { return kernel_.w(r2, ps_.h[j]); }, comm_)};
 }

@@ -30,6 +30,7 @@
 #include "nbr/cell_list.hpp"
 #include "phys/symmetric_kernel.hpp"
 #include "stage/stage_common.hpp"
+#include "stage/stage_core.hpp"
 #include "time/dt_control.hpp"
 #include "time/predictor_corrector.hpp"
 
@@ -46,9 +47,13 @@ struct EnergyBudget {
 };
 
 template <int D, class Kernel>
-class ShockStage {
+class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
+  using Core = StageCore<D, ShockStage>;
+  friend Core;
+
  public:
   using KernelType = Kernel;
+  static constexpr const char* stage_label = "[shock] ";  ///< the progress line's tag
   static constexpr const char* stage_name = "shock stage";
 
   ShockStage(const CaseConfig& cfg, MPI_Comm comm);
@@ -56,13 +61,6 @@ class ShockStage {
   /// Fill the blocks on the lattice (rho = rho0, e = 0, v = 0; the explosive unburnt, or burnt
   /// at once for detonation.mode: instantaneous) and cut the domain among the ranks.
   void init_particles();
-  StageState save_state() const;
-  void restore_state(ParticleSet<D> owned, const StageState& state);
-
-  /// One predictor-corrector step (after the burn of the particles the front has reached).
-  double step();
-  /// h, density, pressure, sound speed and the rates at the current positions.
-  void evaluate();
 
   /// Collective.
   EnergyBudget energy() const;
@@ -75,17 +73,7 @@ class ShockStage {
     return {"internal_energy", "smoothing_length", "sound_speed", "material"};
   }
 
-  ParticleSet<D>& particles() { return ps_; }
-  const ParticleSet<D>& particles() const { return ps_; }
-  const std::vector<Vec<D>>& acceleration() const { return acc_; }
   const std::vector<double>& energy_rate() const { return de_; }
-  double time() const { return t_; }
-  long steps() const { return step_; }
-  const DtLimits& last_dt_limits() const { return dt_limits_; }
-  const StageCounters& counters() const { return counters_; }
-  const StageTimers& timers() const { return timers_; }
-  const Decomposition<D>& decomposition() const { return decomp_; }
-  std::uint64_t global_count() const { return n_global_; }
   /// The shock stage's water (Mie-Grueneisen) has no cavitation cut-off: always 0.
   std::uint64_t cavitating_count() const { return 0; }
   /// Initial smoothing length h0 = h_over_spacing * spacing.
@@ -95,51 +83,46 @@ class ShockStage {
   static DtLimits initial_dt_estimate(const CaseConfig& cfg);
 
  private:
-  void update_h_and_support();
-  void burn();
-  double burn_fraction(std::size_t i, const JwlEos& j) const;
+  using Core::acc_;
+  using Core::cells_;
+  using Core::cfg_;
+  using Core::comm_;
+  using Core::decomp_;
+  using Core::drho_;
+  using Core::eval_t_;
+  using Core::gravity_;
+  using Core::ps_;
+  using Core::start_;
+  using Core::t_;
+
+  // The stage's hooks (stage/stage_core.hpp).
+  void begin_step() { burn(); }
+  void prepare_evaluation();  ///< h from rho; the support, cells, mirrors and halo follow it
   void density_pass();
   void eos_pass();
-  template <bool Continuity, bool Viscous, bool Curved>
-  void force_pass_impl();
   void force_pass();
   DtLimits compute_dt() const;
-  void reorder();
+  void save_step_start();
+  void advance_extra(double frac_dt);  ///< e = e^n + frac_dt de/dt
   /// Line masses m_i = m_i^n (r_i^n / r_i)^a after a move (1D cylinder / sphere;
   /// core/geometry.hpp).
-  void rescale_line_masses();
+  void after_move();
 
-  const CaseConfig& cfg_;
-  MPI_Comm comm_;
+  void burn();
+  double burn_fraction(std::size_t i, const JwlEos& j) const;
+  template <bool Continuity, bool Viscous, bool Curved>
+  void force_pass_impl();
+
   double kappa_;  ///< h = kappa (m/rho)^(1/D)
-  double h_max_ = 0.0, support_ = 0.0;
+  double h_max_ = 0.0;
   SymmetricKernel<D, Kernel> kernel_;
-  Box<D> domain_, grid_box_;
-  MirrorWalls<D> walls_;
-  Decomposition<D> decomp_;
   std::vector<Eos> eos_;
   std::vector<double> rho_cj_;  ///< CJ density per material (explosives; 0 otherwise)
-  Vec<D> gravity_;
   Vec<D> det_point_;
   Geometry geometry_ = Geometry::planar;  ///< 1D: slab, cylinder or sphere about x = 0
 
-  ParticleSet<D> ps_;
-  CellList<D> cells_;
-  std::vector<std::uint32_t> ghost_src_;
-  std::vector<Vec<D>> acc_;
-  std::vector<double> drho_, de_, phi_max_;
-  StepStart<D> start_;
+  std::vector<double> de_, phi_max_;
   std::vector<double> e_start_, m_start_;
-
-  double t_ = 0.0;
-  double eval_t_ = 0.0;  ///< time of the state of the last evaluation
-  double first_dt_ = 0.0;
-  long step_ = 0;
-  DtLimits dt_limits_;
-  StageCounters counters_;
-  StageTimers timers_;
-  std::uint64_t n_global_ = 0;
-  double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 };
 
 }  // namespace uwx
