@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
-#include <string_view>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -50,11 +50,7 @@ std::vector<Scalar> scalars(CheckpointMeta& m) {
           {"output_interval", f, &m.output_interval},
           {"diagnostics_interval", f, &m.diagnostics_interval},
           {"last_out_t", f, &m.last_out_t},
-          {"out_index", i, &m.out_index},
-          {"csv_bytes", u, &m.csv_bytes},
-          {"gauges_csv_bytes", u, &m.gauges_csv_bytes},
-          {"transition_csv_bytes", u, &m.transition_csv_bytes},
-          {"bubble_csv_bytes", u, &m.bubble_csv_bytes}};
+          {"out_index", i, &m.out_index}};
 }
 
 /// The HDF5 type of one component of a field of type T.
@@ -187,6 +183,23 @@ std::string read_text(hid_t file, const Where& w, const std::string& name) {
   return text;
 }
 
+/// The tables' lengths as text: a line "<file name> <bytes>" per table.
+std::string encode_table_bytes(const std::map<std::string, std::uint64_t>& bytes) {
+  std::string text;
+  for (const auto& [name, n] : bytes) text += name + " " + std::to_string(n) + "\n";
+  return text;
+}
+
+std::map<std::string, std::uint64_t> decode_table_bytes(const std::string& text) {
+  std::map<std::string, std::uint64_t> bytes;
+  std::istringstream in(text);
+  std::string name;
+  std::uint64_t n = 0;
+  while (in >> name >> n) bytes[name] = n;
+  if (!in.eof()) throw std::runtime_error("dataset 'tables' is not a list of <name> <bytes> lines");
+  return bytes;
+}
+
 CheckpointMeta read_meta(hid_t file, const Where& w) {
   CheckpointMeta m;
   if (H5Aexists(file, kFormatAttr) <= 0)
@@ -201,6 +214,7 @@ CheckpointMeta read_meta(hid_t file, const Where& w) {
   for (const Scalar& s : scalars(m)) read_attribute(file, w, s.name, s.type, s.value);
   m.config_yaml = read_text(file, w, "config_yaml");
   m.xdmf_series = read_text(file, w, "xdmf_series");
+  m.table_bytes = decode_table_bytes(read_text(file, w, "tables"));
   return m;
 }
 
@@ -255,6 +269,7 @@ void write_checkpoint(const std::string& path, const ParticleSet<D>& ps, const C
   for (const Scalar& s : scalars(m)) MPI_Bcast(s.value, 8, MPI_BYTE, 0, comm);
   m.config_yaml = hdf5::bcast_string(m.config_yaml, comm);
   m.xdmf_series = hdf5::bcast_string(m.xdmf_series, comm);
+  const std::string tables = hdf5::bcast_string(encode_table_bytes(m.table_bytes), comm);
   m.format = kCheckpointFormat;
   m.dimension = D;
   const std::uint64_t local_n = n;
@@ -288,6 +303,7 @@ void write_checkpoint(const std::string& path, const ParticleSet<D>& ps, const C
     };
     put_text("config_yaml", m.config_yaml);
     put_text("xdmf_series", m.xdmf_series);
+    put_text("tables", tables);
     file.close(where, "H5Fclose");
   }
   hdf5::commit_file(tmp, path, comm, "checkpoint");

@@ -1,17 +1,20 @@
 #pragma once
-// Checkpoints (docs/architecture.md "Checkpoints"): one HDF5 file holding the whole state of a run, so that it can be
-// continued bitwise identically, on any number of ranks, after a wall-time limit or a signal.
-// The file is written collectively with MPI-IO (each rank's owned particles as one slab, at the
-// exclusive scan of the counts), under `path + ".tmp"`, and renamed to `path` when complete.
+// Checkpoints (docs/architecture.md "Checkpoints"): one HDF5 file holding the whole state of a run,
+// so that it can be continued bitwise identically, on any number of ranks, after a wall-time limit
+// or a signal. The file is written collectively with MPI-IO (each rank's owned particles as one
+// slab, at the exclusive scan of the counts), under `path + ".tmp"`, and renamed to `path` when
+// complete.
 //
 // Contents: the checkpointed particle fields of the registry (core/particles.hpp) in full
 // precision under their registry names (position, velocity N x D float64; the scalars N values
 // of their own type), the resolved case as YAML text (config_yaml, N_chars uint8), the record of
-// the XDMF series (xdmf_series, uint8 text) and the scalars of CheckpointMeta as root attributes,
+// the XDMF series (xdmf_series, uint8 text), the diagnostics tables' lengths (tables, uint8 text:
+// a line "<file name> <bytes>" per table) and the scalars of CheckpointMeta as root attributes,
 // with a format version and a checksum of the particle data.
 #include <mpi.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "core/particles.hpp"
@@ -20,7 +23,8 @@
 namespace uwx {
 
 /// Version of the file layout; read_checkpoint reads this version only. 3: the particle datasets
-/// and the checksum follow the field registry (core/particles.hpp).
+/// and the checksum follow the field registry (core/particles.hpp); the tables' lengths are one
+/// name -> bytes map.
 inline constexpr std::int64_t kCheckpointFormat = 3;
 
 /// A checkpoint that is missing, unreadable, corrupt or of another kind: bad input (exit code 2).
@@ -49,10 +53,8 @@ struct CheckpointMeta {
   double output_interval = 0.0, diagnostics_interval = 0.0;  ///< what they were stepped by [s]
   double last_out_t = -1.0;                                  ///< time of the last field output [s]
   std::int64_t out_index = 0;                                ///< number of the next field file
-  std::uint64_t csv_bytes = 0;                               ///< length of front.csv (0: none)
-  std::uint64_t gauges_csv_bytes = 0;                        ///< length of gauges.csv (0: none)
-  std::uint64_t transition_csv_bytes = 0;                    ///< length of transition.csv (0: none)
-  std::uint64_t bubble_csv_bytes = 0;                        ///< length of bubble.csv (0: none)
+  /// Length of each diagnostics table (file name -> bytes) when the checkpoint was written.
+  std::map<std::string, std::uint64_t> table_bytes;
 
   std::string config_yaml;  ///< the resolved case (CaseConfig::resolved_yaml)
   std::string xdmf_series;  ///< encode_xdmf_steps() of the field outputs so far

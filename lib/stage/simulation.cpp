@@ -4,31 +4,23 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
 
-#include "decomp/particle_pack.hpp"
-#include "diag/bubble.hpp"
-#include "diag/dam_front.hpp"
-#include "diag/gas_state.hpp"
-#include "diag/rebound.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "io/csv.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/log.hpp"
+#include "io/text_file.hpp"
 #include "io/xdmf.hpp"
 #include "io/yaml_reader.hpp"
-#include "kernel/kernel.hpp"
-#include "stage/bubble_stage.hpp"
 #include "stage/charge_cases.hpp"
-#include "stage/shock_stage.hpp"
+#include "stage/stage.hpp"
 #include "stage/stop_signal.hpp"
-#include "stage/transition_watch.hpp"
 
 namespace uwx {
 
@@ -82,59 +74,22 @@ Schedule resume_schedule(const CheckpointMeta& m, const CaseConfig& cfg) {
   return s;
 }
 
-StageState stage_state(const CheckpointMeta& m) {
-  StageState s;
-  s.t = m.t;
-  s.step = m.step;
-  s.first_dt = m.first_dt;
-  s.next_dt = m.next_dt;
-  s.counters = {m.evaluations, m.neighbour_visits, m.wall_putbacks, m.migrated, m.rebalances};
-  return s;
-}
-
-CheckpointMeta checkpoint_meta(const StageState& st, const Schedule& s, const CaseConfig& cfg,
-                               const XdmfSeries& series, const CsvWriter* csv,
-                               const CsvWriter* gauges_csv, const CsvWriter* transition_csv,
-                               const CsvWriter* bubble_csv) {
+/// The run loop's part of a checkpoint's metadata (the stage adds its own state).
+CheckpointMeta checkpoint_meta(
+    const Schedule& s, const CaseConfig& cfg, const XdmfSeries& series,
+    const std::vector<std::pair<std::unique_ptr<Table>, CsvWriter>>& tables) {
   CheckpointMeta m;
-  m.t = st.t;
-  m.step = st.step;
-  m.first_dt = st.first_dt;
-  m.next_dt = st.next_dt;
-  m.evaluations = st.counters.evaluations;
-  m.neighbour_visits = st.counters.neighbour_visits;
-  m.wall_putbacks = st.counters.wall_putbacks;
-  m.migrated = st.counters.migrated;
-  m.rebalances = st.counters.rebalances;
   m.next_out = s.next_out;
   m.next_diag = s.next_diag;
   m.output_interval = cfg.output_interval;
   m.diagnostics_interval = cfg.diagnostics_interval;
   m.last_out_t = s.last_out_t;
   m.out_index = s.out_index;
-  m.csv_bytes = csv ? csv->bytes() : 0;  // rank 0's count is the one written
-  m.gauges_csv_bytes = gauges_csv ? gauges_csv->bytes() : 0;
-  m.transition_csv_bytes = transition_csv ? transition_csv->bytes() : 0;
-  m.bubble_csv_bytes = bubble_csv ? bubble_csv->bytes() : 0;
+  for (const auto& [table, csv] : tables)
+    m.table_bytes[table->file_name()] = csv.bytes();  // rank 0's count is the one written
   m.config_yaml = cfg.resolved_yaml;
   m.xdmf_series = encode_xdmf_steps(series.steps());
   return m;
-}
-
-/// Rank 0 writes `text` to `path` (via a .tmp and a rename); every rank learns of a failure.
-void write_text_file(const fs::path& path, const std::string& text, MPI_Comm comm) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  int ok = 1;
-  if (rank == 0) {
-    const fs::path tmp = path.string() + ".tmp";
-    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << text;
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    ok = !ec && fs::file_size(path, ec) == text.size();
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
 /// A restart into another folder than the checkpoint's: the field files the checkpoint's index
@@ -178,72 +133,24 @@ std::string adopt_field_files(std::vector<XdmfStep>& steps, const std::string& f
   return out.string();
 }
 
-/// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
-template <int D>
-constexpr double kHaloBytesPerGhost =
-    sizeof(PackedParticle<D>) + packed_bytes<decltype(kRefreshedFields<D>)>();
-
-/// The stage's diagnostics CSV: front.csv (bubble stage, output.dam_front) or energy.csv (shock
-/// stage, output.energy).
-template <class Stage>
-constexpr bool kShock = requires(const Stage& s) {
-  s.energy();
-};
-
-template <class Stage>
-bool diagnostics_on(const CaseConfig& cfg) {
-  if constexpr (kShock<Stage>)
-    return cfg.energy_csv;
-  else
-    return cfg.dam_front;
-}
-
-template <int D, class Stage>
 RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   const fs::path out(opt.out_dir);
-  const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (DESIGN.md §5)
+  const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (docs/input.md "Restarts")
   const bool restart = !opt.restart_file.empty();
-  using K = typename Stage::KernelType;
-  Stage stage(cfg, comm);
+  const std::unique_ptr<Stage> stage = make_stage(cfg, comm);
   XdmfSeries series((out / (cfg.name + ".xmf")).string(), comm);
-  std::unique_ptr<CsvWriter> front_csv;
-  const std::string csv_path = (out / (kShock<Stage> ? "energy.csv" : "front.csv")).string();
-  const std::vector<std::string> csv_columns =
-      kShock<Stage> ? std::vector<std::string>{"t",     "kinetic", "internal", "chemical_released",
-                                               "total", "drift"}
-                    : std::vector<std::string>{"t", "front", "height"};
-  std::unique_ptr<CsvWriter> bubble_csv;
-  ReboundWatch rebound;  // time.stop_at: rebound
-  const std::string bubble_path = (out / "bubble.csv").string();
-  std::vector<std::string> bubble_columns{"t", "volume", "radius_equiv", "x_c"};
-  if (D > 1) bubble_columns.push_back("y_c");
-  if (D > 2) bubble_columns.push_back("z_c");
-  for (const char* c : {"v_c", "circularity", "top", "bottom", "mean_gas_pressure", "cavitating"})
-    bubble_columns.push_back(c);
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
-  std::unique_ptr<CsvWriter> gauges_csv;
-  const std::string gauges_path = (out / "gauges.csv").string();
-  std::vector<std::string> gauge_columns{"t"};
-  std::vector<GaugePoint> gauges;
-  for (const GaugeConfig& g : cfg.gauges) {
-    gauge_columns.push_back(g.name);
-    gauges.push_back({g.name, g.x});
-  }
-  std::optional<TransitionWatch<D>> watch;  // shock stage with a transition: section
-  std::unique_ptr<CsvWriter> transition_csv;
-  const std::string transition_path = (out / "transition.csv").string();
-  std::uint64_t transition_csv_bytes = 0;
+  // Each diagnostics table with its CSV writer, in row order.
+  std::vector<std::pair<std::unique_ptr<Table>, CsvWriter>> tables;
   if (restart) {
-    Checkpoint<D> ck = read_checkpoint<D>(opt.restart_file, comm);
-    transition_csv_bytes = ck.meta.transition_csv_bytes;
+    const CheckpointMeta meta = stage->restore(opt.restart_file);
     std::vector<XdmfStep> steps;
     try {
-      steps = decode_xdmf_steps(ck.meta.xdmf_series);
+      steps = decode_xdmf_steps(meta.xdmf_series);
     } catch (const std::invalid_argument& e) {
       throw CheckpointError("checkpoint '" + opt.restart_file + "': " + e.what());
     }
-    stage.restore_state(std::move(ck.particles), stage_state(ck.meta));
-    sched = resume_schedule(ck.meta, cfg);
+    sched = resume_schedule(meta, cfg);
     if (!opt.resolved_config_text.empty())
       write_text_file(out / "config.resolved.yaml", opt.resolved_config_text, comm);
     const std::string from_dir = fs::path(opt.restart_file).parent_path().string();
@@ -253,117 +160,48 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
       log_line(comm, strfmt("uwx: warning: %zu earlier field files recorded in the checkpoint "
                             "are missing; the index lists the others",
                             left_out));
-    if (diagnostics_on<Stage>(cfg))
-      front_csv = std::make_unique<CsvWriter>(
-          CsvWriter::append(csv_path, csv_columns, comm, ck.meta.csv_bytes));
-    if (!gauges.empty())
-      gauges_csv = std::make_unique<CsvWriter>(
-          CsvWriter::append(gauges_path, gauge_columns, comm, ck.meta.gauges_csv_bytes));
-    if (cfg.bubble)
-      bubble_csv = std::make_unique<CsvWriter>(
-          CsvWriter::append(bubble_path, bubble_columns, comm, ck.meta.bubble_csv_bytes));
-    if (cfg.stop_at_rebound)  // the volumes so far (t, volume: the first two columns)
-      for (const auto& [t, v] : read_csv_columns(bubble_path, 0, 1, comm)) rebound.feed(t, v);
+    for (std::unique_ptr<Table>& t : stage->tables(out.string(), true)) {
+      const std::string path = (out / t->file_name()).string();
+      const auto kept = meta.table_bytes.find(t->file_name());
+      CsvWriter csv = CsvWriter::append(path, t->columns(), comm,
+                                        kept == meta.table_bytes.end() ? 0 : kept->second);
+      t->resumed(path, comm);
+      tables.emplace_back(std::move(t), std::move(csv));
+    }
   } else {
-    stage.init_particles();
-    stage.evaluate();  // pressure and density of the initial state, for the first output
-    if (diagnostics_on<Stage>(cfg))
-      front_csv = std::make_unique<CsvWriter>(csv_path, csv_columns, comm);
-    if (!gauges.empty()) gauges_csv = std::make_unique<CsvWriter>(gauges_path, gauge_columns, comm);
-    if (cfg.bubble) bubble_csv = std::make_unique<CsvWriter>(bubble_path, bubble_columns, comm);
-  }
-  if constexpr (kShock<Stage>) {
-    if (cfg.transition.enabled) {
-      // The charge mass W of the initial state (a restored one has moved the particles).
-      if (restart) {
-        Stage fresh(cfg, comm);
-        fresh.init_particles();
-        watch.emplace(cfg, fresh.particles(), comm);
-      } else {
-        watch.emplace(cfg, stage.particles(), comm);
-      }
-      watch->check(stage.time(), stage.particles());
-      const auto cols = TransitionWatch<D>::columns();
-      transition_csv = std::make_unique<CsvWriter>(
-          restart ? CsvWriter::append(transition_path, cols, comm, transition_csv_bytes)
-                  : CsvWriter(transition_path, cols, comm));
-      log_line(comm, strfmt("uwx: transition watch: charge %.6g kg (symmetry %g) at depth %g m, "
-                            "K1 = %.6g, tolerance %g",
-                            watch->charge_mass(), cfg.transition.symmetry, cfg.transition.depth,
-                            cfg.transition.k1, cfg.transition.tolerance));
+    stage->init();
+    for (std::unique_ptr<Table>& t : stage->tables(out.string(), false)) {
+      CsvWriter csv((out / t->file_name()).string(), t->columns(), comm);
+      tables.emplace_back(std::move(t), std::move(csv));
     }
   }
-  const std::uint64_t n = stage.global_count();
-  const long first_step = stage.steps();
+  const std::uint64_t n = stage->global_count();
+  const long first_step = stage->steps();
   log_line(comm, strfmt("uwx: %s: %llu particles, %dD, kernel %s, h = %.4g m, %s, %d rank(s)",
-                        cfg.name.c_str(), static_cast<unsigned long long>(n), D, K::name, stage.h(),
-                        Stage::stage_name, stage.decomposition().size()));
+                        cfg.name.c_str(), static_cast<unsigned long long>(n), stage->dimension(),
+                        stage->kernel_name(), stage->h(), stage->name(), stage->ranks()));
   if (restart)
     log_line(comm, strfmt("uwx: restarted from %s: step %ld, t = %.6g s", opt.restart_file.c_str(),
-                          first_step, stage.time()));
+                          first_step, stage->time()));
 
   auto write_output = [&]() {
     const std::string h5 =
         (out / strfmt("%s_%06ld.h5", cfg.name.c_str(), sched.out_index++)).string();
-    const H5Output content =
-        write_fields_h5(h5, stage.particles(), stage.time(), stage.steps(), comm,
-                        stage.output_fields(), Stage::requested_outputs());
-    series.add_step(stage.time(), h5, content);
-    sched.last_out_t = stage.time();
+    series.add_step(stage->time(), h5, stage->write_fields(h5));
+    sched.last_out_t = stage->time();
   };
-  // The colour field of bubble.csv is smoothed at h = 2 dx: the SPH h = 1.2 dx leaves ripples of
-  // the particle lattice in the 0.5 contour that add about 1 % to its length.
-  const K colour_kernel(2.0 * cfg.spacing);
-  std::vector<MirrorPlane> bubble_planes;  // output.bubble_symmetry: faces -> planes
-  for (const int face : cfg.bubble_symmetry)
-    bubble_planes.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
   auto write_diagnostics = [&]() {
-    if (transition_csv) transition_csv->row(watch->row());
-    if (gauges_csv) {
-      GaugeReading g = stage.read_pressure(gauges);  // collective
-      g.values.insert(g.values.begin(), g.t);
-      gauges_csv->row(g.values);
-    }
-    if constexpr (kShock<Stage>) {
-      const EnergyBudget e = stage.energy();  // collective
-      if (!front_csv) return;
-      // drift: relative to the chemical energy of the charge (the total at t = 0, when
-      // v = 0 and e = 0 everywhere); relative to the total when there is no explosive.
-      const double ref = e.chemical_total > 0 ? e.chemical_total : 1.0;
-      front_csv->row({stage.time(), e.kinetic, e.internal, e.chemical_released, e.total(),
-                      (e.total() - e.chemical_total) / ref});
-    } else if (front_csv) {
-      const DamFront f =
-          measure_dam_front(stage.particles(), cfg.lo[0], cfg.lo[D - 1], 1.5 * cfg.spacing, comm);
-      front_csv->row({stage.time(), f.front, f.height});
-    }
-    if (bubble_csv) {
-      // Colour-field grid at half the particle spacing.
-      const BubbleMetrics b =
-          measure_bubble(stage.particles(), colour_kernel, 0.5 * cfg.spacing, comm, bubble_planes);
-      std::vector<double> row{stage.time(), b.volume, b.radius_equiv};
-      for (int d = 0; d < D; ++d) row.push_back(b.centroid[d]);
-      for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) row.push_back(x);
-      row.push_back(measure_gas<D>(stage.particles(), comm).mean_pressure);  // collective
-      unsigned long long cut = stage.cavitating_count();  // liquid at the cavitation cut-off
-      MPI_Allreduce(MPI_IN_PLACE, &cut, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-      row.push_back(static_cast<double>(cut));
-      bubble_csv->row(row);
-      if (cfg.stop_at_rebound) rebound.feed(stage.time(), b.volume);
-    }
+    for (auto& [table, csv] : tables) csv.row(table->row());  // collective
   };
   std::string checkpoint = opt.restart_file;
   long ckpt_step = restart ? first_step : -1, ckpt_out_index = restart ? sched.out_index : -1;
   auto last_ckpt_wall = Clock::now();
   auto write_ckpt = [&]() {
-    if (stage.steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
-    checkpoint = checkpoint_path(out.string(), stage.steps());
-    write_checkpoint<D>(checkpoint, stage.particles(),
-                        checkpoint_meta(stage.save_state(), sched, cfg, series, front_csv.get(),
-                                        gauges_csv.get(), transition_csv.get(), bubble_csv.get()),
-                        comm);
-    prune_checkpoints(out.string(), stage.steps(), cfg.checkpoint_keep, comm);
-    ckpt_step = stage.steps();
+    if (stage->steps() == ckpt_step && sched.out_index == ckpt_out_index) return;  // no news
+    checkpoint = checkpoint_path(out.string(), stage->steps());
+    stage->write_checkpoint(checkpoint, checkpoint_meta(sched, cfg, series, tables));
+    prune_checkpoints(out.string(), stage->steps(), cfg.checkpoint_keep, comm);
+    ckpt_step = stage->steps();
     ckpt_out_index = sched.out_index;
     last_ckpt_wall = Clock::now();
     if (opt.progress)
@@ -377,34 +215,35 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   const auto t0 = Clock::now();
   auto last_progress = t0;
   long last_steps = first_step;
-  double last_t = stage.time();
-  const unsigned long long visits0 = stage.counters().neighbour_visits;
+  double last_t = stage->time();
+  const unsigned long long visits0 = stage->counters().neighbour_visits;
   bool stopped = false, mach_warned = false;
-  while (stage.time() < cfg.t_end * (1 - 1e-12) &&
-         (cfg.max_steps == 0 || stage.steps() < cfg.max_steps)) {
-    const double t_before = stage.time();
-    const double dt = stage.step();
+  while (stage->time() < cfg.t_end * (1 - 1e-12) &&
+         (cfg.max_steps == 0 || stage->steps() < cfg.max_steps)) {
+    const double t_before = stage->time();
+    const double dt = stage->step();
     // Weakly compressible SPH holds while |u| << c (Ma <= 0.1 keeps the density within ~1 %,
     // Monaghan 1994); a bubble stage past Ma 0.3 has usually gone unstable (a time step beyond
     // the scheme's limit: no NaN, just a gas at hundreds of m/s) or has too low a sound speed.
-    if constexpr (!kShock<Stage>)
-      if (!mach_warned && stage.last_dt_limits().mach > 0.3) {
-        mach_warned = true;
-        log_line(comm, strfmt("uwx: warning: step %ld, t = %.6g s: a particle moves at Mach %.2f "
-                              "of the largest sound speed; weakly compressible SPH needs Mach "
-                              "<= 0.1: if this is not the flow, lower time.cfl (an unstable "
-                              "step) or raise the sound speeds",
-                              stage.steps(), stage.time(), stage.last_dt_limits().mach));
-      }
-    const bool transition = watch && watch->check(stage.time(), stage.particles());
-    if (transition || stage.time() >= sched.next_diag * (1 - 1e-9)) {
+    // (The shock stage's limits carry no Mach number: it is compressible.)
+    if (!mach_warned && stage->last_dt_limits().mach > 0.3) {
+      mach_warned = true;
+      log_line(comm, strfmt("uwx: warning: step %ld, t = %.6g s: a particle moves at Mach %.2f "
+                            "of the largest sound speed; weakly compressible SPH needs Mach "
+                            "<= 0.1: if this is not the flow, lower time.cfl (an unstable "
+                            "step) or raise the sound speeds",
+                            stage->steps(), stage->time(), stage->last_dt_limits().mach));
+    }
+    bool row_due = false;  // every table is asked (collective)
+    for (auto& [table, csv] : tables) row_due = table->row_due() || row_due;
+    if (row_due || stage->time() >= sched.next_diag * (1 - 1e-9)) {
       write_diagnostics();
-      while (sched.next_diag <= stage.time() * (1 + 1e-9))
+      while (sched.next_diag <= stage->time() * (1 + 1e-9))
         sched.next_diag += cfg.diagnostics_interval;
     }
-    if (stage.time() >= sched.next_out * (1 - 1e-9)) {
+    if (stage->time() >= sched.next_out * (1 - 1e-9)) {
       write_output();
-      while (sched.next_out <= stage.time() * (1 + 1e-9)) sched.next_out += cfg.output_interval;
+      while (sched.next_out <= stage->time() * (1 + 1e-9)) sched.next_out += cfg.output_interval;
     }
     // A signal or the wall-clock interval on any rank counts for all (one small reduction).
     int flags[2] = {stop_requested() ? 1 : 0,
@@ -412,74 +251,64 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
                         seconds_since(last_ckpt_wall) >= cfg.checkpoint_wall_seconds};
     MPI_Allreduce(MPI_IN_PLACE, flags, 2, MPI_INT, MPI_MAX, comm);
     const bool every =
-        (cfg.checkpoint_every_steps > 0 && stage.steps() % cfg.checkpoint_every_steps == 0) ||
+        (cfg.checkpoint_every_steps > 0 && stage->steps() % cfg.checkpoint_every_steps == 0) ||
         (cfg.checkpoint_every_time > 0 &&
-         crossed_multiple(t_before, stage.time(), cfg.checkpoint_every_time));
+         crossed_multiple(t_before, stage->time(), cfg.checkpoint_every_time));
     if (flags[0] || flags[1] || every) write_ckpt();
     if (flags[0]) {
       stopped = true;
       break;
     }
-    if (rebound.done()) {
-      const ReboundWatch::Point& lo = rebound.minimum();
-      const ReboundWatch::Point& hi = rebound.rebound_maximum();
-      log_line(comm, strfmt("uwx: step %ld: the bubble has passed its second volume maximum "
-                            "(minimum %.5g m^3 at t = %.5g s, maximum %.5g m^3 at t = %.5g s); "
-                            "the run ends (time.stop_at: rebound)",
-                            stage.steps(), lo.v, lo.t, hi.v, hi.t));
-      break;
-    }
-    if (transition) {
-      const bubble::BubbleSizing& b = *watch->sizing();
-      write_text_file(out / "transition.json", bubble::transition_json(b), comm);
-      log_line(comm, "uwx: step " + std::to_string(stage.steps()) + ": " +
-                         bubble::transition_summary(b) + "; the shock stage ends (" +
-                         (out / "transition.json").string() + ")");
+    std::optional<std::string> ended;
+    for (auto& [table, csv] : tables)
+      if (!ended) ended = table->end_of_run();
+    if (ended) {
+      log_line(comm, *ended);
       break;
     }
     if (opt.progress && seconds_since(last_progress) >= cfg.progress_seconds) {
       const double wall = seconds_since(last_progress);
-      const double rate = (stage.steps() - last_steps) * static_cast<double>(n) / wall;
-      const double sim_rate = (stage.time() - last_t) / wall;
-      // time.stop_at: rebound: at most to time.end until the volume rises from its minimum,
-      // then to where a symmetric pulsation would have its second maximum.
-      std::string eta = format_duration((cfg.t_end - stage.time()) / sim_rate);
-      if (cfg.stop_at_rebound) {
-        const double t_reb = rebound.expected_rebound_time();
-        eta = std::isnan(t_reb)
-                  ? "<= " + eta
-                  : "~" +
-                        format_duration(std::max(0.0, std::min(t_reb, cfg.t_end) - stage.time()) /
-                                        sim_rate) +
-                        " (rebound)";
-      }
+      const double rate = (stage->steps() - last_steps) * static_cast<double>(n) / wall;
+      const double sim_rate = (stage->time() - last_t) / wall;
+      // A table that ends the run (time.stop_at: rebound): at most to time.end until it knows
+      // when, then to that time.
+      std::string eta = format_duration((cfg.t_end - stage->time()) / sim_rate);
+      for (const auto& [table, csv] : tables)
+        if (const std::optional<double> t_reb = table->expected_end()) {
+          if (std::isnan(*t_reb)) {
+            eta.insert(0, "<= ");
+          } else {
+            const double left = std::max(0.0, std::min(*t_reb, cfg.t_end) - stage->time());
+            eta = strfmt("~%s (rebound)", format_duration(left / sim_rate).c_str());
+          }
+        }
       log_line(comm,
                strfmt("%s step %7ld  t = %.6e s  dt = %.3e s (%s)  N = %llu  %.3e particle-steps/s"
                       "  ETA %s",
-                      kShock<Stage> ? "[shock] " : "[bubble]", stage.steps(), stage.time(), dt,
-                      limiting(stage.last_dt_limits()), static_cast<unsigned long long>(n), rate,
+                      stage->label(), stage->steps(), stage->time(), dt,
+                      limiting(stage->last_dt_limits()), static_cast<unsigned long long>(n), rate,
                       eta.c_str()));
       last_progress = Clock::now();
-      last_steps = stage.steps();
-      last_t = stage.time();
+      last_steps = stage->steps();
+      last_t = stage->time();
     }
   }
   if (!stopped) {
-    if (sched.last_out_t < stage.time()) write_output();
+    if (sched.last_out_t < stage->time()) write_output();
     if (opt.final_checkpoint) write_ckpt();  // the end state, to continue with a later time.end
   }
 
   RunSummary s;
   s.particles = n;
   s.first_step = first_step;
-  s.steps = stage.steps();
-  s.t_end = stage.time();
+  s.steps = stage->steps();
+  s.t_end = stage->time();
   s.wall_seconds = seconds_since(t0);
   const double wall = std::max(s.wall_seconds, 1e-9);
   s.particle_steps_per_second = (s.steps - first_step) * static_cast<double>(n) / wall;
-  s.evaluations = stage.counters().evaluations;
-  unsigned long long visits[2] = {stage.counters().neighbour_visits,
-                                  stage.counters().neighbour_visits - visits0};
+  s.evaluations = stage->counters().evaluations;
+  unsigned long long visits[2] = {stage->counters().neighbour_visits,
+                                  stage->counters().neighbour_visits - visits0};
   unsigned long long total_visits[2] = {0, 0};
   MPI_Allreduce(visits, total_visits, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
   s.neighbour_visits = total_visits[0];
@@ -487,51 +316,35 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   s.xmf_path = series.path();
   s.checkpoint = checkpoint;
   s.stopped_by_signal = stopped;
-  if (watch && watch->sizing()) s.transition = watch->sizing();
-  unsigned long long counts[3] = {stage.counters().wall_putbacks, stage.counters().migrated, 0};
+  s.transition = stage->transition();
+  unsigned long long counts[3] = {stage->counters().wall_putbacks, stage->counters().migrated, 0};
   unsigned long long totals[3] = {0, 0, 0};
   MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
   if (totals[0] > 0)
     log_line(comm, strfmt("uwx: warning: %llu particle crossings of a wall were reflected back",
                           totals[0]));
-  if (stage.decomposition().size() > 1) {
+  if (stage->ranks() > 1) {
     // Per-rank means and maxima of the exchange/compute split and of the halo size.
-    const StageTimers& tm = stage.timers();
-    const double evals = std::max<double>(1.0, static_cast<double>(stage.counters().evaluations));
+    const StageTimers& tm = stage->timers();
+    const double evals = std::max<double>(1.0, static_cast<double>(stage->counters().evaluations));
     double local[3] = {tm.exchange_seconds, tm.compute_seconds, tm.halo_ghosts / evals};
     double sum[3], mx[3];
     MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, comm);
     MPI_Allreduce(local, mx, 3, MPI_DOUBLE, MPI_MAX, comm);
-    const int P = stage.decomposition().size();
+    const int P = stage->ranks();
     log_line(comm,
              strfmt("uwx: %d ranks: %llu particle migrations, %llu rebalances; per rank: "
                     "exchange %.2f s (max %.2f), compute %.2f s (max %.2f), "
                     "%.0f halo ghosts per evaluation (max %.0f, %.2f MB received)",
-                    P, totals[1], static_cast<unsigned long long>(stage.counters().rebalances),
+                    P, totals[1], static_cast<unsigned long long>(stage->counters().rebalances),
                     sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2],
-                    sum[2] / P * kHaloBytesPerGhost<D> * 1e-6));
+                    sum[2] / P * stage->halo_bytes_per_ghost() * 1e-6));
   }
   return s;
 }
 
-template <int D>
-RunSummary run_dim(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
-  return with_kernel<D>(cfg.kernel, [&](auto k) {
-    using K = decltype(k);
-    return cfg.stage == StageKind::shock ? run_stage<D, ShockStage<D, K>>(cfg, opt, comm)
-                                         : run_stage<D, BubbleStage<D, K>>(cfg, opt, comm);
-  });
-}
-
 RunSummary run_one(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
-  switch (cfg.dimension) {
-    case 1:
-      return run_dim<1>(cfg, opt, comm);
-    case 3:
-      return run_dim<3>(cfg, opt, comm);
-    default:
-      return run_dim<2>(cfg, opt, comm);
-  }
+  return run_stage(cfg, opt, comm);
 }
 
 /// An explosion run: the charge's shock stage (1D spherical) until the transition, then the

@@ -113,8 +113,7 @@ CheckpointMeta sample_meta() {
   m.diagnostics_interval = 0.005;
   m.last_out_t = 0.30000000000000004;
   m.out_index = 7;
-  m.csv_bytes = 987;
-  m.gauges_csv_bytes = 654;
+  m.table_bytes = {{"front.csv", 987}, {"gauges.csv", 654}};
   m.config_yaml = "case: test\ntime:\n  end: 1\n";
   m.xdmf_series = std::string("a\tb\nc\0d", 7);
   return m;
@@ -149,8 +148,7 @@ void round_trip(std::uint64_t n) {
   EXPECT_EQ(m.diagnostics_interval, meta.diagnostics_interval);
   EXPECT_EQ(m.last_out_t, meta.last_out_t);
   EXPECT_EQ(m.out_index, meta.out_index);
-  EXPECT_EQ(m.csv_bytes, meta.csv_bytes);
-  EXPECT_EQ(m.gauges_csv_bytes, meta.gauges_csv_bytes);
+  EXPECT_EQ(m.table_bytes, meta.table_bytes);
   EXPECT_EQ(m.config_yaml, meta.config_yaml);
   EXPECT_EQ(m.xdmf_series, meta.xdmf_series);
   const CheckpointMeta only_meta = read_checkpoint_meta(path, MPI_COMM_WORLD);

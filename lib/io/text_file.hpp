@@ -1,0 +1,14 @@
+#pragma once
+// Small text files of a run (config.resolved.yaml, transition.json, ...), written by rank 0.
+#include <mpi.h>
+
+#include <filesystem>
+#include <string>
+
+namespace uwx {
+
+/// Rank 0 writes `text` to `path` (via a .tmp and a rename); every rank learns of a failure
+/// (std::runtime_error naming the file). Collective.
+void write_text_file(const std::filesystem::path& path, const std::string& text, MPI_Comm comm);
+
+}  // namespace uwx
