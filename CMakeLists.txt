@@ -12,6 +12,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(UWX_WERROR "Treat compiler warnings as errors" OFF)
+# -march=native: the build machine's vector instructions. Switch it off (-DUWX_NATIVE=OFF) for a
+# binary that runs on other CPUs: an install on a cluster whose login node is not its compute
+# nodes, a package, a container (docs/performance.md "Building for another machine").
 option(UWX_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(UWX_BUILD_TESTS "Build the test suite" ON)
 option(UWX_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
@@ -39,6 +42,15 @@ find_package(yaml-cpp REQUIRED)
 add_subdirectory(decomp)
 add_subdirectory(lib)
 add_subdirectory(app)
+
+# cmake --install: the executables, the Python tools (plots, tables) and the example inputs.
+include(GNUInstallDirs)
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uwx/tools
+        FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                         WORLD_READ WORLD_EXECUTE)
+install(DIRECTORY inputs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uwx/inputs)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(UWX_BUILD_TESTS)
   enable_testing()

@@ -44,11 +44,11 @@ using ExtraFields = std::vector<std::pair<std::string, std::vector<double>>>;
 /// float64), pressure, density, mass, volume = mass/density (N float64), phase (N uint8), id
 /// (N uint64); rank (N int32, the writer), connectivity (N int64, 0..N-1, the XDMF Polyvertex
 /// topology); the FieldOutput::on_request fields named in `requested` (N float64, registry
-/// order); then each extra field (N float64). Root attributes: time (float64), step (int64), dimension (int32).
-/// Particles appear rank by rank: rank r's slab starts at the sum of the owned counts of ranks < r.
-/// Throws std::runtime_error (naming file and dataset) on any HDF5 or file-system failure and
-/// std::invalid_argument on inconsistent input; both are raised on every rank when detected
-/// before the file is created.
+/// order); then each extra field (N float64). Root attributes: time (float64), step (int64),
+/// dimension (int32). Particles appear rank by rank: rank r's slab starts at the sum of the owned
+/// counts of ranks < r. Throws std::runtime_error (naming file and dataset) on any HDF5 or
+/// file-system failure and std::invalid_argument on inconsistent input; both are raised on every
+/// rank when detected before the file is created.
 template <int D>
 H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, double time, long step,
                          MPI_Comm comm, const ExtraFields& extra = {},
