@@ -156,6 +156,7 @@ TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
       ref.t_min, 100 * err, c.r_min, ref.r_min, c.v_max, c.cfg.materials[0].sound_speed);
   EXPECT_LT(std::abs(err), 0.10);
   EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);  // a minimum, not the end of the run
+  EXPECT_NEAR(c.t_min, 0.04678, 0.002 * 0.04678);  // regression: the measured t_min, 0.2 %
 }
 
 // The resolution study of docs/validation.md, one row per run (not in CI: minutes per run):

@@ -41,6 +41,10 @@ TEST(Hysing, Case1CoarseRiseAgreesWithTheReference) {
       100 * (v_max / 0.2417 - 1), c_min, t_c_min);
   EXPECT_NEAR(y3, 1.0818, 0.05 * 1.0818);
   EXPECT_NEAR(v_max, 0.2417, 0.10 * 0.2417);
+  // Regression bounds at the measured values (dx = 0.025, 22,835 steps: y_c(3) = 1.0849,
+  // v_max = 0.2449 at t = 0.85): a change of 0.1 % in either is seen.
+  EXPECT_NEAR(y3, 1.0849, 0.001 * 1.0849);
+  EXPECT_NEAR(v_max, 0.2449, 0.001 * 0.2449);
 }
 
 }  // namespace uwx

@@ -81,6 +81,9 @@ TEST(ShockSphere1D, PeakPressureDecayAndEnergyAgainstCole) {
                 gauges[k].name.c_str(), r / r0, s.peak / 1e6, cole / 1e6, 100 * (s.peak / cole - 1),
                 s.theta * 1e6, theta * 1e6);
     EXPECT_NEAR(s.peak / cole, 1.0, 0.12) << gauges[k].name;
+    // Regression bounds at the measured peaks (8, 10, 12 R0: 139.5, 102.8, 80.2 MPa): 0.5 %.
+    const double measured[3] = {139.5e6, 102.8e6, 80.2e6};
+    EXPECT_NEAR(s.peak, measured[k - 1], 0.005 * measured[k - 1]) << gauges[k].name;
     if (gauges[k].name == "r10") {
       EXPECT_NEAR(s.theta / theta, 1.0, 0.25) << "theta(10 R0)";
       const double imp = positive_impulse(t, p[k], s.t_arrival - 20e-6, s.t_arrival + 5 * theta);
@@ -88,6 +91,7 @@ TEST(ShockSphere1D, PeakPressureDecayAndEnergyAgainstCole) {
       std::printf("  impulse to 5 theta: %.0f Pa s (Cole %.0f, %+.1f %%)\n", imp, cole_imp,
                   100 * (imp / cole_imp - 1));
       EXPECT_NEAR(imp / cole_imp, 1.0, 0.06) << "impulse(10 R0)";
+      EXPECT_NEAR(imp, 3825.0, 0.005 * 3825.0) << "impulse(10 R0), measured";
     }
   }
 }
