@@ -1,7 +1,10 @@
 #pragma once
-// Materials as data (DESIGN.md §3): a stage holds one Eos per material index and resolves it per
-// particle in an EOS pass before the pair loop (std::visit on a small variant, no virtual call);
-// the pair loop then only reads p and c.
+// Materials as data (docs/architecture.md "Decisions"): a stage holds one Eos per material index
+// and resolves it per particle in an EOS pass before the pair loop (std::visit on a small variant,
+// no virtual call); the pair loop then only reads p and c. Both stages use this one set: the
+// shock stage all of it, the bubble stage the barotropic forms (Tait, polytropic gas; the
+// configuration refuses the others there).
+#include <stdexcept>
 #include <variant>
 
 #include "eos/jwl.hpp"
@@ -34,6 +37,23 @@ inline EosState evaluate_eos(const Eos& eos, double rho, double e) {
 /// Reference density of a material.
 inline double reference_density(const Eos& eos) {
   return std::visit([](const auto& m) { return m.rho0; }, eos);
+}
+
+/// The pressure at the reference density (e = 0): the Tait background p_b, the gas's P_ref.
+inline double reference_state_pressure(const Eos& eos) {
+  return evaluate_eos(eos, reference_density(eos), 0.0).p;
+}
+
+/// The density at pressure p of a barotropic form (the initial state of the bubble stage).
+inline double density_at(const Eos& eos, double p) {
+  return std::visit(
+      [p](const auto& m) -> double {
+        if constexpr (requires { m.density(p); })
+          return m.density(p);
+        else
+          throw std::logic_error("density_at: the EOS is not barotropic");
+      },
+      eos);
 }
 
 }  // namespace uwx

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "eos/eos_table.hpp"
 #include "eos/jwl.hpp"
 #include "eos/mie_gruneisen.hpp"
 #include "eos/polytropic_gas.hpp"
@@ -56,6 +57,24 @@ struct MaterialConfig {
   MieGruneisenEos mie_gruneisen;  ///< eos: mie_gruneisen (rho0 = density)
   PolynomialWaterEos polynomial;  ///< eos: polynomial (rho0 = density)
   PolytropicGasEos polytropic;    ///< eos: polytropic (rho0 = density)
+
+  /// The material's equation of state (eos: tait from density, sound_speed, gamma and
+  /// background_pressure; the others as read).
+  Eos eos_model() const {
+    switch (eos) {
+      case EosType::jwl:
+        return jwl;
+      case EosType::mie_gruneisen:
+        return mie_gruneisen;
+      case EosType::polynomial:
+        return polynomial;
+      case EosType::polytropic:
+        return polytropic;
+      case EosType::tait:
+      default:
+        return TaitEos{density, sound_speed, gamma, background_pressure};
+    }
+  }
 };
 
 struct FillConfig {

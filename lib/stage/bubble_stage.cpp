@@ -33,10 +33,7 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
       multiphase_(cfg.multiphase()),
       sigma_(cfg.surface_tension) {
   for (const auto& m : cfg.materials) {
-    if (m.eos == EosType::polytropic)
-      eos_.emplace_back(m.polytropic);
-    else
-      eos_.emplace_back(TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure});
+    eos_.push_back(m.eos_model());
     p_cut_.push_back(m.cavitation_pressure);
     eta_.push_back(m.dynamic_viscosity);
   }
@@ -56,11 +53,11 @@ void BubbleStage<D, Kernel>::init_particles() {
   std::vector<std::size_t> block;
   std::vector<Vec<D>> tops(cfg_.fill.size(), Vec<D>::Zero());
   const auto set_state = [&](std::size_t i, int mat, double p_h) {
-    const BubbleEos& eos = eos_[mat];
+    const Eos& eos = eos_[mat];
     ps_.p[i] = p_h + reference_state_pressure(eos);
     ps_.rho[i] = density_at(eos, ps_.p[i]);
     ps_.m[i] = ps_.rho[i] * cell_volume;
-    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
+    ps_.c[i] = evaluate_eos(eos, ps_.rho[i], 0.0).c;
     ps_.phase[i] = static_cast<std::uint8_t>(
         cfg_.materials[mat].phase == MaterialPhase::gas ? Phase::gas : Phase::water);
     ps_.mat[i] = static_cast<std::uint8_t>(mat);
@@ -317,10 +314,10 @@ template <int D, class Kernel>
 void BubbleStage<D, Kernel>::eos_pass() {
   std::uint64_t cut_count = 0;
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    const BubbleEos& eos = eos_[ps_.mat[i]];
+    const EosState s = evaluate_eos(eos_[ps_.mat[i]], ps_.rho[i], 0.0);  // barotropic: no e
     bool cut = false;
-    ps_.p[i] = cavitation_cutoff(pressure(eos, ps_.rho[i]), p_cut_[ps_.mat[i]], cut);
-    ps_.c[i] = sound_speed(eos, ps_.rho[i]);
+    ps_.p[i] = cavitation_cutoff(s.p, p_cut_[ps_.mat[i]], cut);
+    ps_.c[i] = s.c;
     cut_count += cut ? 1 : 0;
   }
   cavitating_ = cut_count;
@@ -352,7 +349,7 @@ DtLimits BubbleStage<D, Kernel>::compute_dt() const {
                          DtFactors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor});
   if (sigma_ > 0) {
     double rho_min = reference_density(eos_[0]);
-    for (const BubbleEos& e : eos_) rho_min = std::min(rho_min, reference_density(e));
+    for (const Eos& e : eos_) rho_min = std::min(rho_min, reference_density(e));
     l.capillary = capillary_dt(h_, rho_min, sigma_);
   }
   return l;

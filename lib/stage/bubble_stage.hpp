@@ -12,7 +12,7 @@
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
 #include "diag/gauges.hpp"
-#include "eos/bubble_eos.hpp"
+#include "eos/eos_table.hpp"
 #include "io/case_config.hpp"
 #include "io/hdf5_writer.hpp"
 #include "nbr/cell_list.hpp"
@@ -87,8 +87,8 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
 
   double h_, eps2h2_;
   Kernel kernel_;
-  std::vector<BubbleEos> eos_;  ///< per material (Tait or polytropic gas)
-  std::vector<double> p_cut_;   ///< per material: the cavitation cut-off pressure (-inf: off)
+  std::vector<Eos> eos_;       ///< per material (Tait or polytropic gas)
+  std::vector<double> p_cut_;  ///< per material: the cavitation cut-off pressure (-inf: off)
   std::vector<double> eta_;
   bool multiphase_;  ///< a liquid and a gas: interface sharpness force (2.33)
   double sigma_;     ///< surface tension coefficient (0: off)

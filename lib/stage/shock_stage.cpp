@@ -17,22 +17,6 @@ namespace uwx {
 
 namespace {
 
-Eos make_eos(const MaterialConfig& m) {
-  switch (m.eos) {
-    case EosType::jwl:
-      return m.jwl;
-    case EosType::mie_gruneisen:
-      return m.mie_gruneisen;
-    case EosType::polynomial:
-      return m.polynomial;
-    case EosType::polytropic:
-      return m.polytropic;
-    case EosType::tait:
-    default:
-      return TaitEos{m.density, m.sound_speed, m.gamma, m.background_pressure};
-  }
-}
-
 /// The JWL parameters of an explosive material, or null.
 const JwlEos* explosive(const Eos& eos) {
   return std::get_if<JwlEos>(&eos);
@@ -48,7 +32,7 @@ ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
       det_point_(make_vec<D>(cfg.detonation_point)),
       geometry_(D == 1 ? cfg.geometry : Geometry::planar) {
   for (const auto& m : cfg.materials) {
-    eos_.push_back(make_eos(m));
+    eos_.push_back(m.eos_model());
     const JwlEos* j = explosive(eos_.back());
     rho_cj_.push_back(j ? j->cj_density() : 0.0);
   }
@@ -297,7 +281,7 @@ template <int D, class Kernel>
 DtLimits ShockStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
   double c_max = 0;
   for (const auto& m : cfg.materials) {
-    const Eos eos = make_eos(m);
+    const Eos eos = m.eos_model();
     const JwlEos* j = explosive(eos);
     const double e = j ? j->e0 : 0.0;
     c_max = std::max(c_max, evaluate_eos(eos, m.density, e).c);

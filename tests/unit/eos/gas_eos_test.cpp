@@ -5,7 +5,6 @@
 
 #include <cmath>
 
-#include "eos/bubble_eos.hpp"
 #include "eos/eos_table.hpp"
 
 namespace uwx {
@@ -51,11 +50,13 @@ TEST(ThesisGasEos, HandValues) {
 
 TEST(ThesisGasEos, WithBackgroundPRmaxIsThePolytropicLaw) {
   const double p_rmax = 5968.0, kappa = 1.25;
-  const BubbleEos tait = TaitEos{1.0, std::sqrt(kappa * p_rmax), kappa, p_rmax};
-  const BubbleEos poly = PolytropicGasEos{1.0, p_rmax, kappa};
+  const Eos tait = TaitEos{1.0, std::sqrt(kappa * p_rmax), kappa, p_rmax};
+  const Eos poly = PolytropicGasEos{1.0, p_rmax, kappa};
   for (double rho : {0.5, 1.0, 2.0, 8.0, 1000.0}) {
-    EXPECT_NEAR(pressure(tait, rho), pressure(poly, rho), 1e-12 * pressure(poly, rho));
-    EXPECT_NEAR(sound_speed(tait, rho), sound_speed(poly, rho), 1e-12 * sound_speed(poly, rho));
+    EXPECT_NEAR(evaluate_eos(tait, rho, 0.0).p, evaluate_eos(poly, rho, 0.0).p,
+                1e-12 * evaluate_eos(poly, rho, 0.0).p);
+    EXPECT_NEAR(evaluate_eos(tait, rho, 0.0).c, evaluate_eos(poly, rho, 0.0).c,
+                1e-12 * evaluate_eos(poly, rho, 0.0).c);
   }
   EXPECT_DOUBLE_EQ(reference_state_pressure(tait), p_rmax);
   EXPECT_DOUBLE_EQ(reference_state_pressure(poly), p_rmax);
@@ -67,11 +68,12 @@ TEST(ModifiedTaitWater, CarriesTheAmbientPressure) {
   // Eq. 2.42 with the CASE 1 ambient P_ref = P_atm + rho g D = 101325 + 1000 * 9.81 * 3.5.
   const double p_ref = 101325.0 + 1000.0 * 9.81 * 3.5;
   EXPECT_NEAR(p_ref, 135660.0, 1e-9);
-  const BubbleEos water = TaitEos{1000.0, 1500.0, 7.0, p_ref};
+  const Eos water = TaitEos{1000.0, 1500.0, 7.0, p_ref};
   EXPECT_DOUBLE_EQ(reference_state_pressure(water), p_ref);
   // rho = 1001: P0 = 1500^2 * 1000 / 7 = 3.2142857e8, (1.001^7 - 1) = 7.021035e-3
-  EXPECT_NEAR(pressure(water, 1001.0), 3.2142857142857e8 * (std::pow(1.001, 7) - 1) + p_ref, 1e-4);
-  EXPECT_NEAR(pressure(water, 1001.0) - p_ref, 2.256761e6, 1.0);
+  EXPECT_NEAR(evaluate_eos(water, 1001.0, 0.0).p,
+              3.2142857142857e8 * (std::pow(1.001, 7) - 1) + p_ref, 1e-4);
+  EXPECT_NEAR(evaluate_eos(water, 1001.0, 0.0).p - p_ref, 2.256761e6, 1.0);
 }
 
 TEST(EosTable, PolytropicGasIgnoresTheInternalEnergy) {
