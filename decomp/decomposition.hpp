@@ -1,6 +1,7 @@
 #pragma once
 // The domain decomposition of one stage: the ORB boxes (decomp/orb.hpp), the halo and the
-// migration of particles between boxes, and the load-balance check (DESIGN.md §5).
+// migration of particles between boxes, and the load-balance check (docs/architecture.md
+// "Parallel decomposition").
 // On one rank everything is a no-op: the box is the domain and there are no peers.
 #include <mpi.h>
 

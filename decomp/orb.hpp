@@ -1,9 +1,10 @@
 #pragma once
-// Orthogonal recursive bisection (DESIGN.md §5): the domain is cut along the longest axis of the
-// current box at the weighted median, the rank set split n/2 : n - n/2 and the weight in the same
-// proportion, for any rank count. The boxes tile the domain exactly: children share the cut
-// coordinate, the lo child is [lo, cut) and the hi child [cut, hi] along the cut axis (a point on
-// a cut belongs to the hi side; points on the domain's hi faces to the boxes touching them).
+// Orthogonal recursive bisection (docs/architecture.md "Parallel decomposition"): the domain is
+// cut along the longest axis of the current box at the weighted median, the rank set split
+// n/2 : n - n/2 and the weight in the same proportion, for any rank count. The boxes tile the
+// domain exactly: children share the cut coordinate, the lo child is [lo, cut) and the hi child
+// [cut, hi] along the cut axis (a point on a cut belongs to the hi side; points on the domain's
+// hi faces to the boxes touching them).
 //
 // Rules that make the result a pure function of the point set (not of its order or its spread
 // over ranks):

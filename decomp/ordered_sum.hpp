@@ -1,9 +1,10 @@
 #pragma once
-// Sums over particles that give the same bits on any number of ranks (DESIGN.md §3): every
-// rank's (id, values) are gathered on every rank and added in global-id order. Meant for small
-// sets (the explosive's products for the transition criterion, a bubble's gas particles), where
-// the gather costs less than a step; a per-particle sum over the whole domain wants an exact
-// (integer) accumulator instead.
+// Sums over particles that give the same bits on any number of ranks (docs/architecture.md
+// "Parallel decomposition", bitwise rank-count independence): every rank's (id, values) are
+// gathered on every rank and added in global-id order. Meant for small sets (the explosive's
+// products for the transition criterion, a bubble's gas particles), where the gather costs less
+// than a step; a per-particle sum over the whole domain wants an exact (integer) accumulator
+// instead.
 #include <mpi.h>
 
 #include <algorithm>

@@ -25,10 +25,10 @@
 # speed (RP: 132 m/s at the wall just before the minimum; SPH at dx = 0.18 m: 150 m/s). The
 # thesis gives no sound speed for its bubble stage. With c0 = 1500 the water is as compressible
 # as real water: compare the rebound with Keller-Miksis (c = 1500: Rmax 0.507 m).
-# Gas: the polytropic law p = P_Rmax (rho/rho0)^1.25 (DESIGN.md §4, thesis eq. 2.43), density 10
-# (with the thesis's 1, R(t) is noisy: 1 % below RP at 2 ms, 2.5 % at 10 ms, dx = 0.12 m,
-# c0 = 300 m/s, where 10 follows RP to 0.3 %; the gas is still 1/100 of the water's density and
-# its sound speed, 27 m/s, crosses the bubble in 21 ms). The thesis's Tait form
+# Gas: the polytropic law p = P_Rmax (rho/rho0)^1.25 (thesis eq. 2.43; docs/theory.md "Bubble-stage
+# equations of state"), density 10 (with the thesis's 1, R(t) is noisy: 1 % below RP at 2 ms, 2.5 %
+# at 10 ms, dx = 0.12 m, c0 = 300 m/s, where 10 follows RP to 0.3 %; the gas is still 1/100 of the
+# water's density and its sound speed, 27 m/s, crosses the bubble in 21 ms). The thesis's Tait form
 # (2.45), P_Rmax [(rho/rho0)^1.25 - 1], is
 #   gas: {phase: gas, density: 10, eos: tait, reference_pressure: 5946.2, gamma: 1.25}
 # physics.momentum_reference_pressure stays 0: with P_ref subtracted the gas sits at

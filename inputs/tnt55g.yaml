@@ -18,15 +18,15 @@
 # pressure-release boundary that stands for the free surface (a free surface itself needs the
 # continuity density, which the two-phase solver does not use; the soft layer's impedance is
 # 1/150 of the water's) and lets the weakly compressible water expand as the bubble grows.
-# Water: modified Tait (2.42) with P_atm, c0 = 1500 m/s (>= 10x the collapse's wall speed,
-# 132 m/s in Rayleigh-Plesset); gas: the polytropic law p = P(Rmax) (rho/rho0)^1.25 (DESIGN.md
-# §4), density 10 kg/m^3 (the thesis's 1 gives a noisy radius: docs/validation.md "Bubble
-# collapse"). Viscosity: Monaghan alpha = 0.02 as in the validated collapse case (the thesis's
-# Re = 1000 viscosity is far smaller than it); no interface force (it scales with the absolute
-# pressure, 136 kPa here). Position Verlet: one force evaluation a step instead of the
-# predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time integration"),
-# at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first period at
-# 30 x 70 x 30; not a general setting: without the cavitation cut-off the water in tension
+# Water: modified Tait (2.42) with P_atm, c0 = 1500 m/s (>= 10x the collapse's wall speed, 132 m/s
+# in Rayleigh-Plesset); gas: the polytropic law p = P(Rmax) (rho/rho0)^1.25 (docs/theory.md
+# "Bubble-stage equations of state"), density 10 kg/m^3 (the thesis's 1 gives a noisy radius:
+# docs/validation.md "Bubble collapse"). Viscosity: Monaghan alpha = 0.02 as in the validated
+# collapse case (the thesis's Re = 1000 viscosity is far smaller than it); no interface force (it
+# scales with the absolute pressure, 136 kPa here). Position Verlet: one force evaluation a step
+# instead of the predictor-corrector's two (the same collapse to 0.2 %: docs/theory.md "Time
+# integration"), at an acoustic Courant number of 0.4 (dt = 0.4 h/c; 0.25 gives the same first
+# period at 30 x 70 x 30; not a general setting: without the cavitation cut-off the water in tension
 # next to the gas makes the Rayleigh-field bubble-collapse case unstable at 0.4).
 # CI-sized: inputs/tnt55g_ci.yaml; other charges: inputs/tnt10g.yaml, inputs/tnt35g.yaml.
 case: tnt55g

@@ -1,13 +1,13 @@
 #pragma once
-// The hand-over from the shock stage to the bubble stage (thesis §2.6, DESIGN.md §4): the
-// products' state (volume V, volume-weighted mean pressure p) is compared every step with the
-// empirical gas law p = K1 (W/V)^1.25 (thesis eq. 2.1); when they agree to a relative tolerance
-// the stage stops and (t*, P0 = p, R0 = (3V/4π)^(1/3)) size the bubble: Rmax from
-// Rayleigh-Plesset (thesis eq. 2.44), from Keller-Miksis (1980; the liquid's compressibility)
+// The hand-over from the shock stage to the bubble stage (thesis §2.6; docs/theory.md "Transition
+// and bubble sizing"): the products' state (volume V, volume-weighted mean pressure p) is compared
+// every step with the empirical gas law p = K1 (W/V)^1.25 (thesis eq. 2.1); when they agree to a
+// relative tolerance the stage stops and (t*, P0 = p, R0 = (3V/4π)^(1/3)) size the bubble: Rmax
+// from Rayleigh-Plesset (thesis eq. 2.44), from Keller-Miksis (1980; the liquid's compressibility)
 // and from the empirical law (thesis eq. 2.2), and the gas pressure at Rmax from the adiabat
 // (thesis eq. 2.43). The default is Keller-Miksis: on the resolved shock solution the criterion
-// fires at ~200 MPa, where the incompressible (2.44) keeps the energy the liquid radiates as
-// sound and overshoots the empirical Rmax by ~10 % (docs/validation.md "Transition point").
+// fires at ~200 MPa, where the incompressible (2.44) keeps the energy the liquid radiates as sound
+// and overshoots the empirical Rmax by ~10 % (docs/validation.md "Transition point").
 #include <string>
 
 #include "bubble/empirical.hpp"

@@ -1,5 +1,6 @@
 #pragma once
-// Polytropic (adiabatic) gas for the bubble stage (DESIGN.md §4):
+// Polytropic (adiabatic) gas for the bubble stage (docs/theory.md "Bubble-stage equations of
+// state", which says why it is the explosion bubble's default):
 //   p = P_ref (rho/rho0)^kappa,   c = sqrt(kappa p / rho),
 // the density form of the adiabatic law p = P0 (R0/R)^(3 kappa) (thesis eq. 2.43; rho ~ R^-3),
 // with P_ref the gas pressure at rho0 (the bubble at Rmax: P_Rmax = P0 (R0/Rmax)^3.75) and

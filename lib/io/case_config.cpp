@@ -339,7 +339,8 @@ void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.viscosity = model == "hu_adams"   ? ViscosityModel::hu_adams
                 : model == "monaghan" ? ViscosityModel::monaghan
                                       : ViscosityModel::none;
-  // Shock stage: Monaghan alpha = 1, beta = 10, eps = 0.1 (thesis §2.3.2, DESIGN.md §4).
+  // Shock stage: Monaghan alpha = 1, beta = 10, eps = 0.1 (thesis §2.3.2; docs/theory.md
+  // "Shock-stage equations").
   const bool shock = c.stage == StageKind::shock;
   if (shock && c.viscosity == ViscosityModel::hu_adams)
     r.fail(static_cast<const YAML::Node&>(v)["model"], "physics.viscosity.model",

@@ -154,7 +154,8 @@ struct CaseConfig {
   double av_alpha = 0.05, av_beta = 0.0;  ///< Monaghan (2.26-2.28)
   double av_epsilon = 0.01;               ///< eps in the r^2 + (eps h)^2 denominators (2.28, 2.29)
   /// Subtracted from every pressure in the momentum equation (not in the EOS): with a constant
-  /// ambient pressure in the water EOS this keeps a free surface at rest (DESIGN.md §4).
+  /// ambient pressure in the water EOS this keeps a free surface at rest (docs/theory.md
+  /// "Background pressure in the momentum equation").
   double momentum_reference_pressure = 0.0;
   double interface_sharpness = 0.08;  ///< coefficient of the interface force (2.33)
   double surface_tension = 0.0;       ///< sigma [N/m] (Adami et al. 2010); 0: off

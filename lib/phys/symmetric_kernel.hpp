@@ -1,7 +1,7 @@
 #pragma once
-// Variable smoothing length with the symmetric h_ij = (h_i + h_j)/2 (DESIGN.md §3; Monaghan
-// 1992): W_ij = W(r_ij, h_ij) and grad_i W_ij = fac(r_ij, h_ij) x_ij, which is antisymmetric
-// in i, j, so the pair sums conserve momentum and energy. From the kernel at h = 1:
+// Variable smoothing length with the symmetric h_ij = (h_i + h_j)/2 (docs/theory.md "Shock-stage
+// equations"; Monaghan 1992): W_ij = W(r_ij, h_ij) and grad_i W_ij = fac(r_ij, h_ij) x_ij, which is
+// antisymmetric in i, j, so the pair sums conserve momentum and energy. From the kernel at h = 1:
 //   W(r, h) = W1(r/h)/h^D,   fac(r, h) = (dW/dr)/r = fac1(r/h)/h^(D+2).
 // The smoothing length follows the density, h_i = h0 (rho0/rho_i)^(1/D) = kappa (m_i/rho_i)^(1/D)
 // with kappa = h0/dx (a lattice particle has m_i/rho0 = dx^D).

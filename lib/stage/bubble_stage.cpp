@@ -242,7 +242,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
         std::uint64_t visits = 0;
         const Vec<D> vi = v[i];
         const double vol_i2 = ps_.vol[i] * ps_.vol[i];
-        const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // DESIGN.md §4: background
+        const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // background: docs/theory.md
         const double eta_i = eta_[ps_.mat[i]], rho_i = ps_.rho[i], c_i = ps_.c[i];
         Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
         Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity

@@ -68,11 +68,11 @@ void ShockStage<D, Kernel>::init_particles() {
 
 template <int D, class Kernel>
 void ShockStage<D, Kernel>::burn() {
-  // Programmed burn: the front is the sphere (1D: the points, 2D: the circle) of radius D t
-  // about the initiation point; a particle it has reached becomes detonation products and
-  // receives the chemical energy e0 (DESIGN.md §4). With compression_burn, so does a particle
-  // that the arriving wave compresses first (rho > rho0: the beta burn of Wilkins). All at
-  // t = 0 for the instantaneous (constant-volume) detonation.
+  // Programmed burn: the front is the sphere (1D: the points, 2D: the circle) of radius D t about
+  // the initiation point; a particle it has reached becomes detonation products and receives the
+  // chemical energy e0 (docs/theory.md "Shock-stage equations", Detonation). With compression_burn,
+  // so does a particle that the arriving wave compresses first (rho > rho0: the beta burn of
+  // Wilkins). All at t = 0 for the instantaneous (constant-volume) detonation.
   const bool all = cfg_.detonation == DetonationMode::instantaneous;
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
     if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) continue;

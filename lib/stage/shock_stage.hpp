@@ -1,9 +1,9 @@
 #pragma once
-// The shock-stage solver (thesis §2.3, §2.5.1, §3.2; DESIGN.md §3-4): compressible SPH with
-// the JWL detonation products and Mie-Grueneisen water, the energy equation, Monaghan artificial
-// viscosity and a variable smoothing length h = h0 (rho0/rho)^(1/D) with symmetric h_ij. The
-// explosive (materials with eos: jwl) is detonated by a programmed burn from an initiation point
-// at its detonation velocity, or all at once (constant-volume detonation).
+// The shock-stage solver (thesis §2.3, §2.5.1, §3.2; docs/theory.md "Shock-stage equations"):
+// compressible SPH with the JWL detonation products and Mie-Grueneisen water, the energy equation,
+// Monaghan artificial viscosity and a variable smoothing length h = h0 (rho0/rho)^(1/D) with
+// symmetric h_ij. The explosive (materials with eos: jwl) is detonated by a programmed burn from an
+// initiation point at its detonation velocity, or all at once (constant-volume detonation).
 //
 // One step: migrate / rebalance, burn, then the modified predictor-corrector of BubbleStage with
 // e advanced alongside v and rho. One evaluation: h from rho, the support from the largest h

@@ -1,8 +1,8 @@
 #pragma once
-// Watches the shock stage for the hand-over to the bubble stage (thesis §2.6, DESIGN.md §4):
-// after every step, once the whole charge has detonated, the products' volume V and mean
-// pressure p (diag/gas_state.hpp, sums in id order: the same step on any rank count) are
-// compared with the K1 law; the first step within the tolerance fires it, and
+// Watches the shock stage for the hand-over to the bubble stage (thesis §2.6; docs/theory.md
+// "Transition and bubble sizing"): after every step, once the whole charge has detonated, the
+// products' volume V and mean pressure p (diag/gas_state.hpp, sums in id order: the same step on
+// any rank count) are compared with the K1 law; the first step within the tolerance fires it, and
 // bubble::size_bubble gives t*, P0, R0, Rmax and P at Rmax for transition.json.
 #include <mpi.h>
 

@@ -78,8 +78,9 @@ TEST(Hydrostatic, ContinuityTankStaysAtRest) {
 }
 
 // A constant ambient pressure in the water EOS (the modified Tait form, thesis eq. 2.42, with
-// P_atm) pushes the free surface outward unless the momentum equation subtracts it (DESIGN.md
-// §4): with physics.momentum_reference_pressure equal to it the tank stays at rest as without.
+// P_atm) pushes the free surface outward unless the momentum equation subtracts it (docs/theory.md
+// "Background pressure in the momentum equation"): with physics.momentum_reference_pressure
+// equal to it the tank stays at rest as without.
 TEST(Hydrostatic, AmbientPressureNeedsTheMomentumReference) {
   const std::string ambient = "materials.water.background_pressure=101325";
   const HydroResult with_ref =
