@@ -1,4 +1,4 @@
-# Bubble collapse against Rayleigh-Plesset (issue 7, item 3; docs/validation.md): the thesis's
+# Bubble collapse against Rayleigh-Plesset (docs/validation.md): the thesis's
 # CASE 1 bubble (§3.4-3.5: P0 = 80.330 MPa, R0 = 0.0446498 m at the transition, depth 3.5 m)
 # started, as the thesis's bubble stage is (§2.6), at its maximum radius at rest:
 #   Rmax  = 0.564057 m (uwx-rp --P0 80.330e6 --R0 0.0446498 --depth 3.5; the thesis: 0.5640)

@@ -1,4 +1,4 @@
-# The whole explosion (issue 7; thesis §3.5, Table 3.4; docs/validation.md "Bubble pulsation"):
+# The whole explosion (thesis §3.5, Table 3.4; docs/validation.md "Bubble pulsation"):
 # 55 g of TNT at 3.5 m depth. uwx first runs the charge's shock stage in 1D spherical symmetry
 # (written to <out>/tnt55g_shock.yaml) until the transition criterion fires (thesis §2.6),
 # sizes the bubble (Keller-Miksis from the transition state, within 1.3 % of the empirical Rmax;

@@ -1,4 +1,4 @@
-# The 55 g explosion of inputs/tnt55g.yaml with a 2D bubble stage (issue 7 item 5; thesis §3.5,
+# The 55 g explosion of inputs/tnt55g.yaml with a 2D bubble stage (thesis §3.5,
 # Fig. 3.21: 2D cannot give the right period). The same pipeline (1D spherical shock stage,
 # transition, Keller-Miksis sizing), then the tank's vertical mid-plane, 3.0 x 7.0 m at
 # dx = 0.05 m, as its symmetric half (x in [0, 1.5], the mirror wall x_hi the symmetry plane):

@@ -1,4 +1,4 @@
-# CI-sized explosion run (issue 7, item 8; tests/mpi/explosion_ci_test.cpp): the pipeline of
+# CI-sized explosion run (tests/mpi/explosion_ci_test.cpp): the pipeline of
 # inputs/tnt55g.yaml (55 g of TNT at 3.5 m: the 1D spherical shock stage, the transition, the
 # bubble stage from the sized bubble) in a domain that stands for open water, because the
 # reference it is checked against, the empirical first period T = 2.11 W^(1/3)/(D+10)^(5/6),

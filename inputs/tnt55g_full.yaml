@@ -1,4 +1,4 @@
-# The whole explosion in the thesis's full tank (issue 7; thesis §3.5, Table 3.4): 55 g of TNT
+# The whole explosion in the thesis's full tank (thesis §3.5, Table 3.4): 55 g of TNT
 # at 3.5 m depth, the 3.0 x 7.0 x 3.0 m of water as 60 x 140 x 60 = 504,000 particles. The same
 # run as inputs/tnt55g.yaml, which models one quarter of this tank (the tank is symmetric about
 # the planes x = 1.5 and z = 1.5 through the charge, and a mirror wall there is that symmetry)

@@ -34,7 +34,8 @@ foreach(src ${UWX_MPI_TESTS})
   add_executable(${name} ${src} unit/main.cpp)
   target_link_libraries(${name} PRIVATE uwx_core uwx_decomp GTest::gtest)
   target_compile_definitions(${name} PRIVATE UWX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # The CI-sized explosion run is long (~1 min): on 2 ranks only, as issue 7 asks.
+  # The CI-sized explosion run is long (~1 min): on 2 ranks only, enough to run the pipeline in
+  # parallel; rank-count independence is what the rank_independence test checks.
   set(nps 1 2 3 4)
   if(name STREQUAL "explosion_ci_test")
     set(nps 2)

@@ -80,8 +80,8 @@ struct BubbleSizing {
 BubbleSizing size_bubble(const TransitionState& s, const RpParams& liquid, RmaxChoice choice,
                          const BubbleConstants& c = {});
 
-/// The sizing as a JSON object (keys as in the issue: t_star, P0, R0, Rmax_RP, Rmax_empirical,
-/// Rmax_used, P_Rmax, half_period_RP, half_period_empirical, ...), numbers to 17 digits.
+/// The sizing as a JSON object (keys: t_star, P0, R0, Rmax_RP, Rmax_empirical, Rmax_used, P_Rmax,
+/// half_period_RP, half_period_empirical, ...), numbers to 17 digits.
 std::string transition_json(const BubbleSizing& b);
 
 /// The sizing back from a transition.json file (ConfigError naming the file and the key when it

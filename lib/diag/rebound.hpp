@@ -1,10 +1,9 @@
 #pragma once
-// The end of the first rebound (issue 7 item 4, `time.stop_at: rebound`): the bubble stage
-// starts at the first volume maximum (Rmax, at rest); fed the bubble.csv volumes in time
-// order, the watch follows them through the first minimum to the second maximum and fires once
-// the volume has fallen `drop` V0 below that maximum, so that the maximum lies in the rows
-// already written. The rebound counts from `rise` V0 above the minimum (a plateau of noise at
-// the minimum is not a maximum).
+// The end of the first rebound (`time.stop_at: rebound`): the bubble stage starts at the first
+// volume maximum (Rmax, at rest); fed the bubble.csv volumes in time order, the watch follows them
+// through the first minimum to the second maximum and fires once the volume has fallen `drop` V0
+// below that maximum, so that the maximum lies in the rows already written. The rebound counts from
+// `rise` V0 above the minimum (a plateau of noise at the minimum is not a maximum).
 #include <cmath>
 #include <limits>
 

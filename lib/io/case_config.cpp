@@ -48,7 +48,8 @@ void read_domain(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       c.walls[2 * d + s] =
           parse_wall(r.get_choice(walls, "domain.walls", face, kinds, "free_slip"));
     }
-  // Written to the resolved case only when given (planar cases resolve as before).
+  // Written to the resolved case only when given, so that a planar case's config.resolved.yaml
+  // does not list it.
   if (!r.has(dom, "geometry")) return;
   const std::string g =
       r.get_choice(dom, "domain", "geometry", {"planar", "cylindrical", "spherical"});
@@ -72,7 +73,8 @@ void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.kernel = parse_kernel(r.get_choice(p, "particles", "kernel",
                                        {"gaussian", "wendland_c2", "cubic_spline"}, "gaussian"));
   c.h_over_spacing = r.get_number(p, "particles", "h_over_spacing", between(0.5, 3.0, ""), 1.2);
-  // Written to the resolved case only when given (older cases resolve as before).
+  // Written to the resolved case only when given, so that the config.resolved.yaml of a case
+  // that does not set it does not list it.
   if (r.has(p, "h_floor")) {
     if (c.stage != StageKind::shock)
       r.fail(static_cast<const YAML::Node&>(p)["h_floor"], "particles.h_floor",
@@ -295,7 +297,8 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       // is a whole number of spacings. A half-integer extent puts it on the wall (its own mirror
       // image) or, rounded down, a whole spacing away (a gap of two between it and its image);
       // against a symmetry plane either breaks the symmetry (a 1.5 m quarter tank at
-      // dx = 3/45 m, say). Other fractions leave a gap of less than a spacing, as before.
+      // dx = 3/45 m, say). Other fractions leave the last site less than a spacing from hi and
+      // are accepted.
       const double cells = (fc.hi[d] - fc.lo[d]) / c.spacing;
       const double last = fc.lo[d] + (static_cast<double>(std::llround(cells)) - 0.5) * c.spacing;
       const double gap = (c.hi[d] - last) / c.spacing;
@@ -698,7 +701,8 @@ CaseConfig read_case(YamlReader& r) {
   YAML::Node& root = r.root();
   c.name = r.get_string(root, "", "case");
   c.dimension = static_cast<int>(r.get_integer(root, "", "dimension", 1, 3));
-  // Written to the resolved case only when given, so that bubble-stage cases resolve as before.
+  // Written to the resolved case only when given, so that a bubble-stage case's
+  // config.resolved.yaml does not list it.
   if (r.has(root, "stage"))
     c.stage = r.get_choice(root, "", "stage", {"bubble", "shock"}) == "shock" ? StageKind::shock
                                                                               : StageKind::bubble;

@@ -114,8 +114,8 @@ struct TransitionConfig {
   double gravity = 9.81;                   ///< [m/s^2] for P_ref = P_atm + rho g D
 };
 
-/// The explosion that makes the bubble (lib/stage/charge_cases.hpp; issue 7): a bubble-stage case
-/// with a `charge:` section first runs the charge's shock stage in 1D spherical symmetry until the
+/// The explosion that makes the bubble (lib/stage/charge_cases.hpp): a bubble-stage case with a
+/// `charge:` section first runs the charge's shock stage in 1D spherical symmetry until the
 /// transition fires, then fills a sphere of the gas material, of the sized radius, at `centre`.
 struct ChargeConfig {
   bool enabled = false;

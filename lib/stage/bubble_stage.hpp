@@ -1,7 +1,8 @@
 #pragma once
 // The bubble-stage solver: weakly compressible SPH in the Hu & Adams (2006) volume form
-// (thesis §2.3, §2.4, §2.5.2). With one material it is the dam-break / hydrostatic solver; the
-// multiphase issue adds the gas phase and interface terms to the same pair loop.
+// (thesis §2.3, §2.4, §2.5.2). With one material it is the dam-break / hydrostatic solver; a
+// liquid-gas case adds the gas phase and the interface terms to the same pair loop
+// (docs/theory.md "Two phases").
 #include <mpi.h>
 
 #include <cstdint>

@@ -1,10 +1,10 @@
 #pragma once
-// The two cases of an explosion run (issue 7; docs/architecture.md "Explosion pipeline"): a
-// bubble-stage case with a `charge:` section first runs the charge's shock stage, a 1D
-// spherical case built here (the free-field shock of a sphere is spherically symmetric and is
-// resolved there at a fraction of a millimetre, docs/validation.md), until the transition fires;
-// the bubble stage then starts from the sized bubble: a gas sphere of radius Rmax at the charge
-// centre, the gas at P(Rmax) (thesis eq. 2.43), at rest.
+// The two cases of an explosion run (docs/architecture.md "Explosion pipeline"): a bubble-stage
+// case with a `charge:` section first runs the charge's shock stage, a 1D spherical case built here
+// (the free-field shock of a sphere is spherically symmetric and is resolved there at a fraction of
+// a millimetre, docs/validation.md), until the transition fires; the bubble stage then starts from
+// the sized bubble: a gas sphere of radius Rmax at the charge centre, the gas at P(Rmax) (thesis
+// eq. 2.43), at rest.
 #include <string>
 
 #include "bubble/transition.hpp"

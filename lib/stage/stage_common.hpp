@@ -172,8 +172,8 @@ void keep_own_sites(Decomposition<D>& decomp, ParticleSet<D>& ps) {
 }
 
 /// The ORB weights of the owned particles: the neighbour count of the last force pass
-/// (`ParticleSet::cost`, issue 3 item 1), or 1 each with OrbWeights::uniform and before the
-/// first pass (at the start, after a restart). Collective.
+/// (`ParticleSet::cost`), or 1 each with OrbWeights::uniform and before the first pass (at the
+/// start, after a restart). Collective.
 template <int D>
 std::vector<double> load_weights(const ParticleSet<D>& ps, OrbWeights mode, std::uint64_t n_global,
                                  MPI_Comm comm) {

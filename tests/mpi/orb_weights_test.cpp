@@ -1,6 +1,7 @@
-// The ORB weights (issue 3 item 1): with `decomposition.weights: neighbours` (the default) the
-// ranks share the pair work, the neighbour count of the last force pass; with `uniform` they
-// share the particles. Checked after every step of a case re-cut whenever the load is 2 % off.
+// The ORB weights (docs/architecture.md "Parallel decomposition"): with
+// `decomposition.weights: neighbours` (the default) the ranks share the pair work, the neighbour
+// count of the last force pass; with `uniform` they share the particles. Checked after every step
+// of a case re-cut whenever the load is 2 % off.
 #include <gtest/gtest.h>
 #include <mpi.h>
 

@@ -1,8 +1,8 @@
-// Bubble collapse against Rayleigh-Plesset (issue 7, item 3; docs/validation.md): the thesis's
-// CASE 1 bubble at Rmax at rest (inputs/bubble_collapse_rp.yaml, one octant) at a coarse
-// resolution. The reference comes from lib/bubble/rayleigh_plesset: Rmax and P_Rmax from the
-// transition state (P0, R0) of the thesis (§3.4), then the collapse from Rmax at rest with
-// P_B = P_Rmax (Rmax/R)^(3 kappa). The SPH radius R = (3 * 8 V / (4 pi))^(1/3), V the gas volume.
+// Bubble collapse against Rayleigh-Plesset (docs/validation.md): the thesis's CASE 1 bubble at Rmax
+// at rest (inputs/bubble_collapse_rp.yaml, one octant) at a coarse resolution. The reference comes
+// from lib/bubble/rayleigh_plesset: Rmax and P_Rmax from the transition state (P0, R0) of the
+// thesis (§3.4), then the collapse from Rmax at rest with P_B = P_Rmax (Rmax/R)^(3 kappa). The SPH
+// radius R = (3 * 8 V / (4 pi))^(1/3), V the gas volume.
 // UWX_BUBBLE_COLLAPSE_SET="key=value;key=value" overrides case keys (e.g. a wrong gas exponent)
 // and UWX_BUBBLE_COLLAPSE_CASE names another case file (e.g. the thesis's gas law, eq. 2.45), to
 // show the check can fail; the reference stays that of the thesis's state.

@@ -4,7 +4,7 @@
 // (2) Hysing et al. (2009) test case 1 at a coarse resolution (inputs/hysing_case1.yaml with
 // dx = 1/40): the centroid height at t = 3 and the largest rise velocity against the reference.
 // At rest, no particle crosses the interface: no gas particle further than R + dx from the
-// centre, no liquid particle nearer than R - dx, at any step (issue 6, item 5).
+// centre, no liquid particle nearer than R - dx, at any step.
 #include "diag/bubble.hpp"
 
 #include <gtest/gtest.h>
@@ -93,7 +93,7 @@ AtRest run_at_rest(double sigma, double isf, long steps) {
 }  // namespace
 
 // Measured (dx = 1/40, 1500 steps, t = 0.79): |v|max = 1.5e-13 without the interface force
-// (4.9e-4 before the particle mass came from the kernel's lattice sum, issue 7);
+// (4.9e-4 with the particle mass rho dx^2 instead of the one from the kernel's lattice sum);
 // with it (0.08) the interface first opens a gap of about a particle spacing (|v|max = 0.086 at
 // t = 0.05, a Mach number of 0.009), then settles (0.0078 at the end). Surface tension without
 // the interface force drives parasitic currents of 0.14 (0.07 at the end): the interface

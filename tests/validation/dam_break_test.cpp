@@ -74,7 +74,7 @@ TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
   for (const auto& row : front) zt.push_back({row[0] * T_of_t, row[1] / a});
   // Tolerance: 20%. The WCSPH front converges to the inviscid solution, which leads this
   // experiment by 12-19% for 1 <= T <= 3 at every resolution we ran (docs/validation.md);
-  // the 10% target is not met and is reported, not hidden.
+  // the 10% target is not met and is reported, not hidden.
   int compared = 0;
   double worst = 0;
   for (const auto& ref : mm) {

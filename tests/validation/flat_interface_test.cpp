@@ -1,8 +1,8 @@
-// Flat interface under gravity (issue 6, item 5): inputs/flat_interface_2d.yaml, water below gas
-// (density ratio 1000) in a closed tank, hydrostatic at rest, run for four acoustic crossings of
-// the water (t = 0.02 s). (1) The interface stays flat and in place and the fluids at rest;
-// (2) no gas particle is found more than dx below the interface, no water particle more than dx
-// above it, at any step.
+// Flat interface under gravity (docs/validation.md "Flat interface under gravity and gas
+// penetration"): inputs/flat_interface_2d.yaml, water below gas (density ratio 1000) in a closed
+// tank, hydrostatic at rest, run for four acoustic crossings of the water (t = 0.02 s). (1) The
+// interface stays flat and in place and the fluids at rest; (2) no gas particle is found more than
+// dx below the interface, no water particle more than dx above it, at any step.
 // The lattice start is symmetric in x: every column is the same and stays so to round-off, which
 // would hide a broken interface (a gas with the wrong background pressure keeps the columns equal
 // to 1e-9 dx for 0.02 s). A deterministic displacement of 1e-3 dx breaks that symmetry; the

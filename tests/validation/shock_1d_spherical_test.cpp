@@ -1,5 +1,5 @@
 // Spherical 60.2 g TNT charge in free-field water as a 1D spherical run (domain.geometry:
-// spherical; docs/validation.md "Spherical charge, 1D spherical"; issues 4 and 5).
+// spherical; docs/validation.md "Spherical charge, 1D spherical").
 //  - Peak pressure at 8, 10 and 12 charge radii against Cole's law Pm = 52.16 MPa
 //    (W^(1/3)/R)^1.13 for the lattice mass W of the charge, within 12 %: the resolution study
 //    (docs/validation.md) gives +1.7, -3.6, -7.6 % at this dx = 0.5 mm and +9.8, +4.9, +1.5 % at
@@ -116,9 +116,9 @@ TEST(ShockSphere1D, TransitionCriterionFiresOnCase1) {
       s.state.t * 1e6, s.state.p0 / 1e6, s.r0 * 1e2, s.r_max_rp,
       100 * (s.r_max_rp / s.r_max_empirical - 1), s.r_max_km,
       100 * (s.r_max_km / s.r_max_empirical - 1), s.r_max_empirical);
-  // Issue 5: the bubble sized from the transition state agrees with the empirical Rmax within
-  // 3 % -- with Keller-Miksis, the default (-1.2 % at this dx; docs/validation.md). The thesis's
-  // incompressible (2.44) gives +9.4 % here and is not held to it.
+  // The bubble sized from the transition state agrees with the empirical Rmax within 3 %, as the
+  // hand-over needs -- with Keller-Miksis, the default (-1.2 % at this dx; docs/validation.md). The
+  // thesis's incompressible (2.44) gives +9.4 % here and is not held to it.
   EXPECT_EQ(s.choice, bubble::RmaxChoice::keller_miksis);
   EXPECT_NEAR(s.r_max_km / s.r_max_empirical, 1.0, 0.03);
   // On the K1 law by construction (thesis §2.6), and P at Rmax from (2.43).

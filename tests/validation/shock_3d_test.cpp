@@ -1,6 +1,6 @@
-// 3D free-field shock of a spherical TNT charge (issue 4 item 6; docs/validation.md "Spherical
-// charge 3D"): inputs/shock_3d_sphere.yaml, the thesis's CASE 1 (60.2 g, 0.5 m cube, 30^3
-// particles, run as the octant with mirror symmetry planes: 15^3 = 3375 particles), to 150 us.
+// 3D free-field shock of a spherical TNT charge (docs/validation.md "Spherical charge 3D"):
+// inputs/shock_3d_sphere.yaml, the thesis's CASE 1 (60.2 g, 0.5 m cube, 30^3 particles, run as the
+// octant with mirror symmetry planes: 15^3 = 3375 particles), to 150 us.
 // At the gauges on the diagonal at R = 6, 8 and 10 charge radii:
 //  - the decay constant theta at 8 R0 against Cole's 92.5 us W^(1/3) (W^(1/3)/R)^-0.22 within
 //    35 % (+14 % measured; -29 % to +14 % over the resolution study);

@@ -1,5 +1,4 @@
-// 1D detonation of TNT (issue 4 items 4 and 7; docs/validation.md "TNT slab 1D" and
-// "TNT-water tube 1D"):
+// 1D detonation of TNT (docs/validation.md "TNT slab 1D" and "TNT-water tube 1D"):
 //  - the pressure front of the programmed burn in inputs/tnt_slab_1d.yaml travels at D = 6930
 //    m/s (a line fitted to the peak position over the middle of the slab, within 2%) and carries
 //    the Chapman-Jouguet pressure 21.0 GPa (peak within 10%);

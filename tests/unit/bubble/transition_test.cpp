@@ -56,7 +56,7 @@ TEST(Transition, SizesTheCase1Bubble) {
   EXPECT_NEAR(b.r_max_rp, 0.5640, 0.005 * 0.5640);
   // Empirical: 3.38 (0.0602 / 13.5)^(1/3) = 0.55634 m; thesis 0.5571 m (K_R = 3.384).
   EXPECT_NEAR(b.r_max_empirical, 3.38 * std::cbrt(kW / 13.5), 1e-12);
-  // The two agree within 3 % (issue 5 item 5; the thesis: 1.2 %).
+  // The two agree within 3 %, the agreement the hand-over needs (the thesis: 1.2 %).
   EXPECT_LT(std::abs(b.r_max_rp - b.r_max_empirical) / b.r_max_empirical, 0.03);
   EXPECT_DOUBLE_EQ(b.r_max_used, 0.5 * (b.r_max_rp + b.r_max_empirical));
   // Thesis eq. 2.43 at the radius used.

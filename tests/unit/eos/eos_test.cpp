@@ -20,7 +20,7 @@ double fd_c2(const E& eos, double rho, double e) {
 }
 
 TEST(JwlEos, HandValuesForTnt) {
-  const JwlEos tnt;  // defaults: TNT of the issue
+  const JwlEos tnt;  // defaults: the TNT set of docs/theory.md
   // eta = 1, e = 0: A (1 - 0.3/4.15) e^-4.15 + B (1 - 0.3/0.95) e^-0.95
   //   = 3.712e11 * 0.927711 * 0.0157608 + 3.231e9 * 0.684211 * 0.386741 = 6.28370e9 Pa
   EXPECT_NEAR(tnt.pressure(1630.0, 0.0), 6.28370e9, 1e4);
