@@ -1,9 +1,8 @@
 #pragma once
 // Ghost-particle halo: each rank receives, as ghosts, copies of the foreign particles within
-// `range` of its box (docs/architecture.md "Decomposition"). exchange() appends them, with every
-// field of the registry, after the owned particles and remembers what went where; refresh()
-// re-sends any list of fields (by default those the density/EOS pass computes) in the same
-// order.
+// `range` of its box (docs/architecture.md "Parallel decomposition"). exchange() appends them, with
+// every field of the registry, after the owned particles and remembers what went where; refresh()
+// re-sends any list of fields (by default those the density/EOS pass computes) in the same order.
 #include <mpi.h>
 
 #include <algorithm>

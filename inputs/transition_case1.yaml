@@ -1,4 +1,4 @@
-# Transition point, thesis CASE 1 (Table 3.2; docs/validation.md "Transition CASE 1"): 60.2 g of
+# Transition point, thesis CASE 1 (Table 3.2; docs/validation.md "Transition point"): 60.2 g of
 # TNT at 3.5 m depth in a 0.5 m cube of water. One octant is simulated (the planes x, y, z = 0 are
 # mirror walls, i.e. symmetry planes; transition.symmetry: 8 scales the volume and mass back to
 # the whole charge): a TNT cube of side 1/60 m at the corner = a 1/30 m cube of 60.37 g, the

@@ -1,5 +1,5 @@
 # Transition point of the thesis's CASE 2 (483 g of TNT at 3.5 m depth) as a 1D spherical run
-# (docs/validation.md "Transition CASE 2"): x is the radius, each particle a spherical shell
+# (docs/validation.md "Transition point"): x is the radius, each particle a spherical shell
 # (domain.geometry: spherical), the charge a sphere of R0 = 4.1358 cm detonated at its centre,
 # free-field water out to 2 m (the wall's reflection returns to the bubble after 2.5 ms). The
 # bubble volume and the mean products pressure weigh each shell by 4 pi r^2 dr. The thesis (3D,

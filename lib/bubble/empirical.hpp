@@ -59,7 +59,8 @@ inline constexpr ShockLaw kZamyshlyayevFar{52.4e6, 1.13, 84.0e-6, -0.23};
 
 /// Cole (1948) impulse of the shock wave of TNT, integrated to 5 theta after the arrival:
 /// I = 5.76 kPa s W^(1/3) (W^(1/3)/R)^0.89 (as commonly quoted, e.g. Reid 1996;
-/// shared/reference/data/undex_constants.csv COLE_IMPULSE, marked unconfirmed there).
+/// COLE_IMPULSE of the reference data's undex_constants.csv, marked unconfirmed there; see
+/// docs/theory.md "Bubble formulas and Rayleigh–Plesset").
 inline constexpr double kColeImpulseK = 5.76e3;  ///< [Pa s kg^(-1/3)]
 inline constexpr double kColeImpulseExponent = 0.89;
 /// Cole's impulse [Pa s] at distance r m from W kg of TNT.

@@ -1,8 +1,8 @@
 #pragma once
-// One-dimensional runs with planar, cylindrical or spherical symmetry (docs/theory.md "Spherical
-// 1D shock stage"). A 1D particle at radius r stands for a slab, a cylindrical shell or a
-// spherical shell; its SPH ("line") mass m = rho dr changes as the shell moves, m r^a = const
-// (a = 0, 1, 2), the divergence gains the term a u/r, and the real mass, volume and energy of
+// One-dimensional runs with planar, cylindrical or spherical symmetry (docs/theory.md "Shock-stage
+// equations", 1D cylinder and sphere). A 1D particle at radius r stands for a slab, a cylindrical
+// shell or a spherical shell; its SPH ("line") mass m = rho dr changes as the shell moves, m r^a =
+// const (a = 0, 1, 2), the divergence gains the term a u/r, and the real mass, volume and energy of
 // the shell are m, V, m e times the measure 2 pi r (cylinder) or 4 pi r^2 (sphere).
 #include <cmath>
 #include <numbers>

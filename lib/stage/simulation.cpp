@@ -135,7 +135,7 @@ std::string adopt_field_files(std::vector<XdmfStep>& steps, const std::string& f
 
 RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   const fs::path out(opt.out_dir);
-  const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (docs/input.md "Restarts")
+  const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (docs/input.md "--restart")
   const bool restart = !opt.restart_file.empty();
   const std::unique_ptr<Stage> stage = make_stage(cfg, comm);
   XdmfSeries series((out / (cfg.name + ".xmf")).string(), comm);

@@ -1,7 +1,7 @@
 // Rising bubble, Hysing et al. (2009) test case 1, at the coarse resolution of
 // inputs/hysing_case1.yaml (dx = 1/40, 3200 particles, ~22,800 steps): the centroid height at
 // t = 3 within 5 % and the largest rise velocity within 10 % of the MooNMD reference
-// (/work/shared/reference/data: y_c(3) = 1.0818, v_max = 0.2417 at t = 0.92,
+// (Hysing et al. 2009, MooNMD level 4: y_c(3) = 1.0818, v_max = 0.2417 at t = 0.92,
 // circularity min 0.9013 at t = 1.90). The finer runs are in docs/validation.md.
 #include <gtest/gtest.h>
 
