@@ -4,6 +4,7 @@
 // Exit codes: 0 done (or stopped by SIGTERM/SIGUSR1 after a checkpoint), 1 run-time failure,
 // 2 bad input (nothing written), 3 bad state (NaN, escaped particle; output up to the last good
 // step stays valid).
+#include <fmt/format.h>
 #include <mpi.h>
 
 #include <cmath>
@@ -91,79 +92,84 @@ DtLimits dt_estimate(const CaseConfig& c) {
                                      : BubbleStage<D, GaussianKernel<D>>::initial_dt_estimate(c);
 }
 
+/// ", cavitation cut-off at P Pa" for a material with one, else "".
+std::string cavitation_note(const MaterialConfig& m) {
+  if (!std::isfinite(m.cavitation_pressure)) return "";
+  return fmt::format(", cavitation cut-off at {:g} Pa", m.cavitation_pressure);
+}
+
 void print_check(const CaseConfig& c, MPI_Comm comm) {
   static const char* axes = "xyz";
   std::size_t total = 0;
-  log_line(comm, strfmt("case %s (%s): %dD", c.name.c_str(), c.source.c_str(), c.dimension));
+  log_line(comm, fmt::format("case {} ({}): {}D", c.name, c.source, c.dimension));
   std::string dom = "  domain:";
   for (int d = 0; d < c.dimension; ++d)
-    dom += strfmt(" %c [%g, %g] m (walls %s/%s)", axes[d], c.lo[d], c.hi[d],
-                  to_string(c.walls[2 * d]).c_str(), to_string(c.walls[2 * d + 1]).c_str());
+    dom += fmt::format(" {} [{:g}, {:g}] m (walls {}/{})", axes[d], c.lo[d], c.hi[d],
+                       to_string(c.walls[2 * d]), to_string(c.walls[2 * d + 1]));
   log_line(comm, dom);
   for (const auto& f : c.fill) {
     const std::size_t n = count_fill_particles(c, f);
     total += n;
     if (f.shape != FillShape::block)
-      log_line(comm, strfmt("  fill (line %d): %s, %s of radius %g m: re-assigns the particles "
-                            "inside it",
-                            f.line, f.material.c_str(),
-                            f.shape == FillShape::circle ? "circle" : "sphere", f.radius));
+      log_line(comm, fmt::format("  fill (line {}): {}, {} of radius {:g} m: re-assigns the "
+                                 "particles inside it",
+                                 f.line, f.material,
+                                 f.shape == FillShape::circle ? "circle" : "sphere", f.radius));
     else
-      log_line(comm, strfmt("  fill (line %d): %s, %zu particles", f.line, f.material.c_str(), n));
+      log_line(comm, fmt::format("  fill (line {}): {}, {} particles", f.line, f.material, n));
   }
   if (c.charge.enabled)
-    log_line(comm, strfmt("  charge (line %d): %g kg of TNT at %g m depth: an explosion run, first "
-                          "the charge's shock stage (1D spherical, radius %g m) until the "
-                          "transition, then this bubble stage with a %s bubble of the sized Rmax "
-                          "centred at (%g, %g, %g) m",
-                          c.charge.line, c.charge.mass, c.charge.transition.depth,
-                          charge_radius(c.charge.mass), c.charge.gas.c_str(), c.charge.centre[0],
-                          c.charge.centre[1], c.charge.centre[2]));
-  log_line(
-      comm,
-      strfmt("  particles: %zu, spacing %g m, kernel %s, h = %g m (h/dx = %g), support %g m", total,
-             c.spacing, with_kernel<2>(c.kernel, [](auto k) { return decltype(k)::name; }), c.h(),
-             c.h_over_spacing, c.support_radius()));
+    log_line(comm, fmt::format("  charge (line {}): {:g} kg of TNT at {:g} m depth: an explosion "
+                               "run, first the charge's shock stage (1D spherical, radius {:g} m) "
+                               "until the transition, then this bubble stage with a {} bubble of "
+                               "the sized Rmax centred at ({:g}, {:g}, {:g}) m",
+                               c.charge.line, c.charge.mass, c.charge.transition.depth,
+                               charge_radius(c.charge.mass), c.charge.gas, c.charge.centre[0],
+                               c.charge.centre[1], c.charge.centre[2]));
+  log_line(comm,
+           fmt::format("  particles: {}, spacing {:g} m, kernel {}, h = {:g} m (h/dx = {:g}), "
+                       "support {:g} m",
+                       total, c.spacing,
+                       with_kernel<2>(c.kernel, [](auto k) { return decltype(k)::name; }), c.h(),
+                       c.h_over_spacing, c.support_radius()));
   for (const auto& m : c.materials)
     if (m.eos == EosType::jwl)
-      log_line(comm, strfmt("  material %s: JWL, rho0 = %g kg/m^3, A = %g Pa, B = %g Pa, R1 = %g, "
-                            "R2 = %g, omega = %g, e0 = %g J/kg, D = %g m/s",
-                            m.name.c_str(), m.density, m.jwl.A, m.jwl.B, m.jwl.R1, m.jwl.R2,
-                            m.jwl.omega, m.jwl.e0, m.jwl.D));
-    else if (m.eos == EosType::mie_gruneisen)
-      log_line(comm, strfmt("  material %s: Mie-Grueneisen, rho0 = %g kg/m^3, C = %g m/s, "
-                            "S1 = %g, S2 = %g, S3 = %g, gamma0 = %g, a = %g",
-                            m.name.c_str(), m.density, m.mie_gruneisen.C, m.mie_gruneisen.S1,
-                            m.mie_gruneisen.S2, m.mie_gruneisen.S3, m.mie_gruneisen.gamma0,
-                            m.mie_gruneisen.a));
-    else if (m.eos == EosType::polytropic)
-      log_line(comm, strfmt("  material %s: polytropic gas, rho0 = %g kg/m^3, p(rho0) = %.6g Pa, "
-                            "exponent %g, c(rho0) = %g m/s, eta = %g Pa s",
-                            m.name.c_str(), m.density, m.polytropic.p_ref, m.polytropic.kappa,
-                            m.sound_speed, m.dynamic_viscosity));
-    else if (m.eos == EosType::polynomial)
-      log_line(comm, strfmt("  material %s: polynomial, rho0 = %g kg/m^3, A1 = %g Pa, A2 = %g Pa, "
-                            "A3 = %g Pa, B0 = %g, B1 = %g",
-                            m.name.c_str(), m.density, m.polynomial.A1, m.polynomial.A2,
-                            m.polynomial.A3, m.polynomial.B0, m.polynomial.B1));
-    else
       log_line(comm,
-               strfmt("  material %s: rho0 = %g kg/m^3, Tait c0 = %g m/s, gamma = %g, "
-                      "P0 = %.4g Pa, eta = %g Pa s%s",
-                      m.name.c_str(), m.density, m.sound_speed, m.gamma,
-                      m.sound_speed * m.sound_speed * m.density / m.gamma, m.dynamic_viscosity,
-                      std::isfinite(m.cavitation_pressure)
-                          ? strfmt(", cavitation cut-off at %g Pa", m.cavitation_pressure).c_str()
-                          : ""));
+               fmt::format("  material {}: JWL, rho0 = {:g} kg/m^3, A = {:g} Pa, B = {:g} Pa, "
+                           "R1 = {:g}, R2 = {:g}, omega = {:g}, e0 = {:g} J/kg, D = {:g} m/s",
+                           m.name, m.density, m.jwl.A, m.jwl.B, m.jwl.R1, m.jwl.R2, m.jwl.omega,
+                           m.jwl.e0, m.jwl.D));
+    else if (m.eos == EosType::mie_gruneisen)
+      log_line(comm, fmt::format("  material {}: Mie-Grueneisen, rho0 = {:g} kg/m^3, C = {:g} m/s, "
+                                 "S1 = {:g}, S2 = {:g}, S3 = {:g}, gamma0 = {:g}, a = {:g}",
+                                 m.name, m.density, m.mie_gruneisen.C, m.mie_gruneisen.S1,
+                                 m.mie_gruneisen.S2, m.mie_gruneisen.S3, m.mie_gruneisen.gamma0,
+                                 m.mie_gruneisen.a));
+    else if (m.eos == EosType::polytropic)
+      log_line(comm, fmt::format("  material {}: polytropic gas, rho0 = {:g} kg/m^3, p(rho0) = "
+                                 "{:.6g} Pa, exponent {:g}, c(rho0) = {:g} m/s, eta = {:g} Pa s",
+                                 m.name, m.density, m.polytropic.p_ref, m.polytropic.kappa,
+                                 m.sound_speed, m.dynamic_viscosity));
+    else if (m.eos == EosType::polynomial)
+      log_line(comm, fmt::format("  material {}: polynomial, rho0 = {:g} kg/m^3, A1 = {:g} Pa, "
+                                 "A2 = {:g} Pa, A3 = {:g} Pa, B0 = {:g}, B1 = {:g}",
+                                 m.name, m.density, m.polynomial.A1, m.polynomial.A2,
+                                 m.polynomial.A3, m.polynomial.B0, m.polynomial.B1));
+    else
+      log_line(comm, fmt::format("  material {}: rho0 = {:g} kg/m^3, Tait c0 = {:g} m/s, gamma = "
+                                 "{:g}, P0 = {:.4g} Pa, eta = {:g} Pa s{}",
+                                 m.name, m.density, m.sound_speed, m.gamma,
+                                 m.sound_speed * m.sound_speed * m.density / m.gamma,
+                                 m.dynamic_viscosity, cavitation_note(m)));
   const DtLimits l = c.dimension == 1   ? dt_estimate<1>(c)
                      : c.dimension == 3 ? dt_estimate<3>(c)
                                         : dt_estimate<2>(c);
   const std::string capillary =
-      std::isfinite(l.capillary) ? strfmt(", capillary %.3e", l.capillary) : std::string();
-  log_line(comm, strfmt("  dt estimate: %.3e s (acoustic %.3e, force %.3e, viscous %.3e%s); "
-                        "~%.0f steps to t = %g s",
-                        l.dt(), l.acoustic, l.force, l.viscous, capillary.c_str(), c.t_end / l.dt(),
-                        c.t_end));
+      std::isfinite(l.capillary) ? fmt::format(", capillary {:.3e}", l.capillary) : std::string();
+  log_line(comm, fmt::format("  dt estimate: {:.3e} s (acoustic {:.3e}, force {:.3e}, viscous "
+                             "{:.3e}{}); ~{:.0f} steps to t = {:g} s",
+                             l.dt(), l.acoustic, l.force, l.viscous, capillary, c.t_end / l.dt(),
+                             c.t_end));
 }
 
 /// Refuse to mix with or overwrite an earlier run unless asked to. A restart may continue into a
@@ -258,9 +264,8 @@ int main(int argc, char** argv) {
     if (restart) {
       const CheckpointMeta meta = check_restart(args.restart, cfg, reader, comm);
       if (args.check)
-        log_line(comm, strfmt("restart from %s: step %lld, t = %.6g s, %llu particles",
-                              args.restart.c_str(), static_cast<long long>(meta.step), meta.t,
-                              static_cast<unsigned long long>(meta.global_n)));
+        log_line(comm, fmt::format("restart from {}: step {}, t = {:.6g} s, {} particles",
+                                   args.restart, meta.step, meta.t, meta.global_n));
     }
     if (args.check) {
       print_check(cfg, comm);
@@ -294,17 +299,16 @@ int main(int argc, char** argv) {
     if (restart) opt.resolved_config_text = resolved;
     const RunSummary s = run_case(cfg, opt, comm);
     if (s.stopped_by_signal) {
-      log_line(comm,
-               strfmt("uwx: step %ld, t = %.6g s: stopped by signal; restart with --restart %s",
-                      s.steps, s.t_end, s.checkpoint.c_str()));
+      log_line(comm, fmt::format("uwx: step {}, t = {:.6g} s: stopped by signal; restart with "
+                                 "--restart {}",
+                                 s.steps, s.t_end, s.checkpoint));
       MPI_Finalize();
       return 0;
     }
-    log_line(comm,
-             strfmt("uwx: done: %llu particles, %ld steps to t = %.6g s, wall %.2f s, "
-                    "%.3e particle-steps/s, %.3e neighbour visits/s",
-                    static_cast<unsigned long long>(s.particles), s.steps, s.t_end, s.wall_seconds,
-                    s.particle_steps_per_second, s.neighbour_visits_per_second));
+    log_line(comm, fmt::format("uwx: done: {} particles, {} steps to t = {:.6g} s, wall {:.2f} s, "
+                               "{:.3e} particle-steps/s, {:.3e} neighbour visits/s",
+                               s.particles, s.steps, s.t_end, s.wall_seconds,
+                               s.particle_steps_per_second, s.neighbour_visits_per_second));
     log_line(comm, "uwx: open in ParaView: " + s.xmf_path);
     log_line(comm, "uwx: to continue: --restart " + s.checkpoint);
   } catch (const ConfigError& e) {

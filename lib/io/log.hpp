@@ -1,5 +1,6 @@
 #pragma once
 // Rank-0 console output: progress lines, stage messages, the closing summary.
+#include <fmt/format.h>
 #include <mpi.h>
 
 #include <cstdio>
@@ -16,22 +17,13 @@ inline void log_line(MPI_Comm comm, const std::string& line) {
   std::fflush(stdout);
 }
 
-/// printf-style formatting into a std::string.
-template <class... Args>
-std::string strfmt(const char* fmt, Args... args) {
-  const int n = std::snprintf(nullptr, 0, fmt, args...);
-  std::string s(static_cast<std::size_t>(n > 0 ? n : 0), '\0');
-  std::snprintf(s.data(), s.size() + 1, fmt, args...);
-  return s;
-}
-
 /// "1h02m03s" / "2m03s" / "3.4s".
 inline std::string format_duration(double s) {
   if (!(s >= 0) || s > 1e8) return "?";
-  if (s < 60) return strfmt("%.1fs", s);
+  if (s < 60) return fmt::format("{:.1f}s", s);
   const long t = static_cast<long>(s + 0.5);
-  if (t < 3600) return strfmt("%ldm%02lds", t / 60, t % 60);
-  return strfmt("%ldh%02ldm%02lds", t / 3600, (t / 60) % 60, t % 60);
+  if (t < 3600) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}h{:02}m{:02}s", t / 3600, (t / 60) % 60, t % 60);
 }
 
 }  // namespace uwx

@@ -1,5 +1,7 @@
 #include "stage/simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -157,9 +159,9 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     const std::string recorded_dir = adopt_field_files(steps, from_dir, out, comm);
     const std::size_t left_out = series.resume(std::move(steps), recorded_dir);
     if (left_out > 0)
-      log_line(comm, strfmt("uwx: warning: %zu earlier field files recorded in the checkpoint "
-                            "are missing; the index lists the others",
-                            left_out));
+      log_line(comm, fmt::format("uwx: warning: {} earlier field files recorded in the checkpoint "
+                                 "are missing; the index lists the others",
+                                 left_out));
     for (std::unique_ptr<Table>& t : stage->tables(out.string(), true)) {
       const std::string path = (out / t->file_name()).string();
       const auto kept = meta.table_bytes.find(t->file_name());
@@ -177,16 +179,15 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   }
   const std::uint64_t n = stage->global_count();
   const long first_step = stage->steps();
-  log_line(comm, strfmt("uwx: %s: %llu particles, %dD, kernel %s, h = %.4g m, %s, %d rank(s)",
-                        cfg.name.c_str(), static_cast<unsigned long long>(n), stage->dimension(),
-                        stage->kernel_name(), stage->h(), stage->name(), stage->ranks()));
+  log_line(comm, fmt::format("uwx: {}: {} particles, {}D, kernel {}, h = {:.4g} m, {}, {} rank(s)",
+                             cfg.name, n, stage->dimension(), stage->kernel_name(), stage->h(),
+                             stage->name(), stage->ranks()));
   if (restart)
-    log_line(comm, strfmt("uwx: restarted from %s: step %ld, t = %.6g s", opt.restart_file.c_str(),
-                          first_step, stage->time()));
+    log_line(comm, fmt::format("uwx: restarted from {}: step {}, t = {:.6g} s", opt.restart_file,
+                               first_step, stage->time()));
 
   auto write_output = [&]() {
-    const std::string h5 =
-        (out / strfmt("%s_%06ld.h5", cfg.name.c_str(), sched.out_index++)).string();
+    const std::string h5 = (out / fmt::format("{}_{:06}.h5", cfg.name, sched.out_index++)).string();
     series.add_step(stage->time(), h5, stage->write_fields(h5));
     sched.last_out_t = stage->time();
   };
@@ -205,7 +206,7 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     ckpt_out_index = sched.out_index;
     last_ckpt_wall = Clock::now();
     if (opt.progress)
-      log_line(comm, strfmt("uwx: step %ld: checkpoint %s", ckpt_step, checkpoint.c_str()));
+      log_line(comm, fmt::format("uwx: step {}: checkpoint {}", ckpt_step, checkpoint));
   };
 
   if (!restart) {
@@ -228,11 +229,11 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     // (The shock stage's limits carry no Mach number: it is compressible.)
     if (!mach_warned && stage->last_dt_limits().mach > 0.3) {
       mach_warned = true;
-      log_line(comm, strfmt("uwx: warning: step %ld, t = %.6g s: a particle moves at Mach %.2f "
-                            "of the largest sound speed; weakly compressible SPH needs Mach "
-                            "<= 0.1: if this is not the flow, lower time.cfl (an unstable "
-                            "step) or raise the sound speeds",
-                            stage->steps(), stage->time(), stage->last_dt_limits().mach));
+      log_line(comm, fmt::format("uwx: warning: step {}, t = {:.6g} s: a particle moves at Mach "
+                                 "{:.2f} of the largest sound speed; weakly compressible SPH "
+                                 "needs Mach <= 0.1: if this is not the flow, lower time.cfl (an "
+                                 "unstable step) or raise the sound speeds",
+                                 stage->steps(), stage->time(), stage->last_dt_limits().mach));
     }
     bool row_due = false;  // every table is asked (collective)
     for (auto& [table, csv] : tables) row_due = table->row_due() || row_due;
@@ -279,15 +280,13 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
             eta.insert(0, "<= ");
           } else {
             const double left = std::max(0.0, std::min(*t_reb, cfg.t_end) - stage->time());
-            eta = strfmt("~%s (rebound)", format_duration(left / sim_rate).c_str());
+            eta = fmt::format("~{} (rebound)", format_duration(left / sim_rate));
           }
         }
-      log_line(comm,
-               strfmt("%s step %7ld  t = %.6e s  dt = %.3e s (%s)  N = %llu  %.3e particle-steps/s"
-                      "  ETA %s",
-                      stage->label(), stage->steps(), stage->time(), dt,
-                      limiting(stage->last_dt_limits()), static_cast<unsigned long long>(n), rate,
-                      eta.c_str()));
+      log_line(comm, fmt::format("{} step {:7}  t = {:.6e} s  dt = {:.3e} s ({})  N = {}  {:.3e} "
+                                 "particle-steps/s  ETA {}",
+                                 stage->label(), stage->steps(), stage->time(), dt,
+                                 limiting(stage->last_dt_limits()), n, rate, eta));
       last_progress = Clock::now();
       last_steps = stage->steps();
       last_t = stage->time();
@@ -321,8 +320,8 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   unsigned long long totals[3] = {0, 0, 0};
   MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
   if (totals[0] > 0)
-    log_line(comm, strfmt("uwx: warning: %llu particle crossings of a wall were reflected back",
-                          totals[0]));
+    log_line(comm, fmt::format("uwx: warning: {} particle crossings of a wall were reflected back",
+                               totals[0]));
   if (stage->ranks() > 1) {
     // Per-rank means and maxima of the exchange/compute split and of the halo size.
     const StageTimers& tm = stage->timers();
@@ -332,13 +331,12 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, comm);
     MPI_Allreduce(local, mx, 3, MPI_DOUBLE, MPI_MAX, comm);
     const int P = stage->ranks();
-    log_line(comm,
-             strfmt("uwx: %d ranks: %llu particle migrations, %llu rebalances; per rank: "
-                    "exchange %.2f s (max %.2f), compute %.2f s (max %.2f), "
-                    "%.0f halo ghosts per evaluation (max %.0f, %.2f MB received)",
-                    P, totals[1], static_cast<unsigned long long>(stage->counters().rebalances),
-                    sum[0] / P, mx[0], sum[1] / P, mx[1], sum[2] / P, mx[2],
-                    sum[2] / P * stage->halo_bytes_per_ghost() * 1e-6));
+    log_line(comm, fmt::format("uwx: {} ranks: {} particle migrations, {} rebalances; per rank: "
+                               "exchange {:.2f} s (max {:.2f}), compute {:.2f} s (max {:.2f}), "
+                               "{:.0f} halo ghosts per evaluation (max {:.0f}, {:.2f} MB received)",
+                               P, totals[1], stage->counters().rebalances, sum[0] / P, mx[0],
+                               sum[1] / P, mx[1], sum[2] / P, mx[2],
+                               sum[2] / P * stage->halo_bytes_per_ghost() * 1e-6));
   }
   return s;
 }
@@ -368,31 +366,32 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
     std::error_code ec;
     if (!fs::equivalent(from, out / "transition.json", ec))
       write_text_file(out / "transition.json", bubble::transition_json(*sizing), comm);
-    log_line(comm, strfmt("uwx: restart in stage 2 of 2, the bubble stage: Rmax = %.4g m, gas at "
-                          "P(Rmax) = %.5g Pa from %s",
-                          sizing->r_max_used, sizing->p_at_r_max, json.c_str()));
+    log_line(comm, fmt::format("uwx: restart in stage 2 of 2, the bubble stage: Rmax = {:.4g} m, "
+                               "gas at P(Rmax) = {:.5g} Pa from {}",
+                               sizing->r_max_used, sizing->p_at_r_max, json));
   } else {
     YamlReader reader = YamlReader::from_string(yaml, (out / shock_name).string());
     const CaseConfig shock = read_case(reader);
-    log_line(comm, strfmt("uwx: stage 1 of 2: the shock stage of %.6g kg of TNT (radius %.4g m) "
-                          "at %g m depth, 1D spherical (%s), until the transition",
-                          cfg.charge.mass, charge_radius(cfg.charge.mass),
-                          cfg.charge.transition.depth, (out / shock_name).string().c_str()));
+    log_line(comm, fmt::format("uwx: stage 1 of 2: the shock stage of {:.6g} kg of TNT (radius "
+                               "{:.4g} m) at {:g} m depth, 1D spherical ({}), until the transition",
+                               cfg.charge.mass, charge_radius(cfg.charge.mass),
+                               cfg.charge.transition.depth, (out / shock_name).string()));
     RunOptions shock_opt = opt;
     shock_opt.final_checkpoint = false;
     const RunSummary first = run_one(shock, shock_opt, comm);
     if (first.stopped_by_signal) return first;
     if (!first.transition)
-      throw std::runtime_error(strfmt(
-          "the shock stage of the charge reached t = %.6g s without the transition (the "
-          "products' pressure never came within %g of the K1 law; see %s)",
-          first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string().c_str()));
+      throw std::runtime_error(fmt::format(
+          "the shock stage of the charge reached t = {:.6g} s without the transition (the "
+          "products' pressure never came within {:g} of the K1 law; see {})",
+          first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string()));
     sizing = first.transition;
-    log_line(comm, strfmt("uwx: stage 2 of 2: the bubble stage, because the transition fired at "
-                          "t* = %.4g s: a bubble of Rmax = %.4g m at rest, gas at P(Rmax) = %.5g "
-                          "Pa; its t = 0 is t* + %.4g s after the detonation (the time to Rmax)",
-                          sizing->state.t, sizing->r_max_used, sizing->p_at_r_max,
-                          sizing->time_to_r_max()));
+    log_line(comm, fmt::format("uwx: stage 2 of 2: the bubble stage, because the transition fired "
+                               "at t* = {:.4g} s: a bubble of Rmax = {:.4g} m at rest, gas at "
+                               "P(Rmax) = {:.5g} Pa; its t = 0 is t* + {:.4g} s after the "
+                               "detonation (the time to Rmax)",
+                               sizing->state.t, sizing->r_max_used, sizing->p_at_r_max,
+                               sizing->time_to_r_max()));
   }
   const CaseConfig bubble_case = bubble_case_with(cfg, *sizing);
   RunOptions bubble_opt = opt;

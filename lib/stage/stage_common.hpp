@@ -1,6 +1,7 @@
 #pragma once
 // Pieces shared by the stage solvers (BubbleStage, ShockStage): the state checks, the
 // dt-collapse message, load balancing, and the checkpoint state of a stage.
+#include <fmt/format.h>
 #include <mpi.h>
 
 #include <array>
@@ -215,8 +216,9 @@ void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long st
   ++counters.rebalances;
   const std::vector<double> w_after = load_weights(ps, cfg.orb_weights, n_global, comm);
   last_cut_imbalance = decomp.imbalance(std::accumulate(w_after.begin(), w_after.end(), 0.0));
-  log_line(comm, strfmt("uwx: step %ld: rebalanced the %d ranks (max/mean load %.3f -> %.3f)", step,
-                        decomp.size(), before, last_cut_imbalance));
+  log_line(comm,
+           fmt::format("uwx: step {}: rebalanced the {} ranks (max/mean load {:.3f} -> {:.3f})",
+                       step, decomp.size(), before, last_cut_imbalance));
 }
 
 /// Throw StateError for the first owned particle with a non-finite state or outside the domain.
@@ -267,12 +269,12 @@ template <int D>
     }
   }
   throw StateError(
-      strfmt("step %ld (t = %.6g s): the time step collapsed to %.3g s (first step "
-             "%.3g s); particle id %llu at x = %s has %s = %.4g; the run is unstable "
-             "(try a smaller time.cfl or time.force_factor)",
-             step, t, dt, first_dt, static_cast<unsigned long long>(ps.n_owned ? ps.id[worst] : 0),
-             ps.n_owned ? format_vec<D>(ps.x[worst]).c_str() : "-",
-             acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]", worst_val));
+      fmt::format("step {} (t = {:.6g} s): the time step collapsed to {:.3g} s (first step "
+                  "{:.3g} s); particle id {} at x = {} has {} = {:.4g}; the run is unstable "
+                  "(try a smaller time.cfl or time.force_factor)",
+                  step, t, dt, first_dt, ps.n_owned ? ps.id[worst] : 0,
+                  ps.n_owned ? format_vec<D>(ps.x[worst]) : "-",
+                  acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]", worst_val));
 }
 
 }  // namespace uwx

@@ -4,6 +4,7 @@
 // bubble.csv (the bubble's volume, centroid, shape and gas pressure; with time.stop_at:
 // rebound it ends the run) and transition.csv (the shock stage's hand-over watch; it ends the
 // run when the transition fires and writes transition.json).
+#include <fmt/format.h>
 #include <mpi.h>
 
 #include <cmath>
@@ -137,9 +138,9 @@ class BubbleTable : public Table {
     if (!rebound_.done()) return std::nullopt;
     const ReboundWatch::Point& lo = rebound_.minimum();
     const ReboundWatch::Point& hi = rebound_.rebound_maximum();
-    return strfmt(
-        "uwx: step %ld: the bubble has passed its second volume maximum "
-        "(minimum %.5g m^3 at t = %.5g s, maximum %.5g m^3 at t = %.5g s); "
+    return fmt::format(
+        "uwx: step {}: the bubble has passed its second volume maximum "
+        "(minimum {:.5g} m^3 at t = {:.5g} s, maximum {:.5g} m^3 at t = {:.5g} s); "
         "the run ends (time.stop_at: rebound)",
         s_.steps(), lo.v, lo.t, hi.v, hi.t);
   }
@@ -170,10 +171,10 @@ class TransitionTable : public Table {
                   std::string out_dir, MPI_Comm comm)
       : s_(s), watch_(cfg, initial, comm), out_dir_(std::move(out_dir)), comm_(comm) {
     watch_.check(s.time(), s.particles());
-    log_line(comm, strfmt("uwx: transition watch: charge %.6g kg (symmetry %g) at depth %g m, "
-                          "K1 = %.6g, tolerance %g",
-                          watch_.charge_mass(), cfg.transition.symmetry, cfg.transition.depth,
-                          cfg.transition.k1, cfg.transition.tolerance));
+    log_line(comm, fmt::format("uwx: transition watch: charge {:.6g} kg (symmetry {:g}) at depth "
+                               "{:g} m, K1 = {:.6g}, tolerance {:g}",
+                               watch_.charge_mass(), cfg.transition.symmetry, cfg.transition.depth,
+                               cfg.transition.k1, cfg.transition.tolerance));
   }
   std::string file_name() const override { return "transition.csv"; }
   std::vector<std::string> columns() const override { return TransitionWatch<D>::columns(); }
