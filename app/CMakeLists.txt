@@ -1,5 +1,6 @@
+# The executables; uwx parses its command line with CLI11 (app/cli.hpp).
 add_executable(uwx uwx.cpp)
-target_link_libraries(uwx PRIVATE uwx_core uwx_decomp)
+target_link_libraries(uwx PRIVATE uwx_core uwx_decomp CLI11::CLI11)
 add_executable(uwx-rp uwx_rp.cpp)
 target_link_libraries(uwx-rp PRIVATE uwx_core)
 include(GNUInstallDirs)

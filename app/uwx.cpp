@@ -1,20 +1,27 @@
 // uwx: run an underwater-explosion (or any SPH) case from a YAML file.
 //   uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check] [--overwrite]
 //       [--quiet]
+//   uwx --help | --version
 // Exit codes: 0 done (or stopped by SIGTERM/SIGUSR1 after a checkpoint), 1 run-time failure,
 // 2 bad input (nothing written), 3 bad state (NaN, escaped particle; output up to the last good
 // step stays valid).
+#include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <mpi.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "core/version.hpp"
 #include "io/case_config.hpp"
 #include "io/checkpoint.hpp"
@@ -31,58 +38,54 @@ using namespace uwx;
 
 namespace {
 
-const char* kUsage =
+const char* kSynopsis =
     "usage: uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check]\n"
-    "           [--overwrite] [--quiet]\n"
-    "  -o DIR        output folder (default: out/<case name>; with --restart, the checkpoint's)\n"
-    "  --set k=v     override a key of the case file, e.g. --set particles.spacing=0.01\n"
-    "  --restart F   continue the run saved in the checkpoint F (same case; time.end, output.*\n"
-    "                and checkpoint.* may change) into its output folder\n"
-    "  --check       validate the case, print the resolved set-up, write nothing\n"
-    "  --overwrite   replace the output of an earlier run in DIR\n"
-    "  --quiet       no progress lines\n";
+    "           [--overwrite] [--quiet]";
 
 struct Args {
   std::string case_file, out_dir, restart;
   std::vector<std::string> sets;
-  bool check = false, overwrite = false, quiet = false, help = false;
+  bool check = false, overwrite = false, quiet = false;
+  std::string print_and_exit;  ///< the text of --help or --version
 };
 
+/// The command line (cli::UsageError for a bad one); the case file is checked later, when read.
 Args parse_args(int argc, char** argv) {
   Args a;
-  for (int k = 1; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&](const char* opt) {
-      if (k + 1 >= argc) throw ConfigError(std::string(opt) + ": needs a value");
-      return std::string(argv[++k]);
-    };
-    if (s == "-h" || s == "--help")
-      a.help = true;
-    else if (s == "-o" || s == "--output")
-      a.out_dir = value("-o");
-    else if (s == "--set")
-      a.sets.push_back(value("--set"));
-    else if (s.rfind("--set=", 0) == 0)
-      a.sets.push_back(s.substr(6));
-    else if (s == "--restart")
-      a.restart = value("--restart");
-    else if (s.rfind("--restart=", 0) == 0)
-      a.restart = s.substr(10);
-    else if (s == "--check")
-      a.check = true;
-    else if (s == "--overwrite")
-      a.overwrite = true;
-    else if (s == "--quiet")
-      a.quiet = true;
-    else if (!s.empty() && s[0] == '-')
-      throw ConfigError("unknown option " + s + "\n" + kUsage);
-    else if (a.case_file.empty())
-      a.case_file = s;
-    else
-      throw ConfigError("more than one case file given (" + a.case_file + ", " + s + ")");
+  cli::CommandLine cl("uwx", kSynopsis);
+  CLI::App& app = cl.app();
+  std::vector<std::string> case_files;
+  // Every argument that is not an option; exactly one is wanted, which CLI11 would say less
+  // clearly ("The following argument was not expected").
+  app.add_option("CASE.yaml", case_files, "the case file")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("-o,--output", a.out_dir,
+                 "output folder (default: out/<case name>; with --restart, the checkpoint's)")
+      ->type_name("DIR");
+  // One key=value per --set: a value never swallows the next argument (the case file).
+  app.add_option("--set", a.sets,
+                 "override a key of the case file, e.g. --set particles.spacing=0.01 "
+                 "(repeatable)")
+      ->type_name("k=v")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--restart", a.restart,
+                 "continue the run saved in the checkpoint FILE (same case; time.end, output.* "
+                 "and checkpoint.* may change) into its output folder")
+      ->type_name("FILE");
+  app.add_flag("--check", a.check, "validate the case, print the resolved set-up, write nothing");
+  app.add_flag("--overwrite", a.overwrite, "replace the output of an earlier run in DIR");
+  app.add_flag("--quiet", a.quiet, "no progress lines");
+  if (const std::optional<std::string> text = cl.parse(argc, argv)) {
+    a.print_and_exit = *text;
+    return a;
   }
-  if (a.case_file.empty() && !a.help)
-    throw ConfigError(std::string("no case file given\n") + kUsage);
+  if (case_files.empty()) throw cl.usage_error("no case file given");
+  if (case_files.size() > 1)
+    throw cl.usage_error(
+        fmt::format("more than one case file given ({}, {})", case_files[0], case_files[1]));
+  a.case_file = case_files[0];
   return a;
 }
 
@@ -236,9 +239,47 @@ CheckpointMeta check_restart(const std::string& file, const CaseConfig& cfg, Yam
   return meta;
 }
 
+/// `arg` as the shell would need it typed (quoted where it holds anything but safe characters).
+std::string shell_quoted(const std::string& arg) {
+  const bool safe = !arg.empty() && arg.find_first_not_of(
+                                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_./=:,+@%^-") == std::string::npos;
+  if (safe) return arg;
+  std::string q = "'";
+  for (const char ch : arg) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+/// The provenance block of this run: which uwx (version, git commit), how it was started (the
+/// command line, its folder), on how many ranks, where and when.
+std::string provenance(int argc, char** argv, int ranks, std::chrono::system_clock::time_point t0) {
+  std::string command;
+  for (int k = 0; k < argc; ++k) command += (k ? " " : "") + shell_quoted(argv[k]);
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  int host_len = 0;
+  MPI_Get_processor_name(host, &host_len);
+  const std::time_t start = std::chrono::system_clock::to_time_t(t0);
+  return fmt::format(
+      "program: uwx\nversion: {}\ncommit: {}\ncommit_date: {}\ncommand: {}\ndirectory: {}\n"
+      "ranks: {}\nhost: {}\nstart: {:%Y-%m-%dT%H:%M:%SZ}\n",
+      version(), git_commit(), git_commit_date(), command, fs::current_path().string(), ranks,
+      std::string(host, static_cast<std::size_t>(host_len)), fmt::gmtime(start));
+}
+
+/// provenance.txt: a run writes its block, a restart appends its own after a blank line, so the
+/// folder names every binary and command line that wrote into it.
+void record_provenance(const fs::path& dir, const std::string& block, bool restart) {
+  const fs::path path = dir / "provenance.txt";
+  const bool append = restart && fs::exists(path);
+  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
+  out << (append ? "\n" : "") << block;
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = std::chrono::system_clock::now();
   MPI_Init(&argc, &argv);
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0, size = 1;
@@ -247,8 +288,8 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     const Args args = parse_args(argc, argv);
-    if (args.help) {
-      log_line(comm, std::string("uwx ") + version() + "\n" + kUsage);
+    if (!args.print_and_exit.empty()) {
+      if (rank == 0) std::fputs(args.print_and_exit.c_str(), stdout);
       MPI_Finalize();
       return 0;
     }
@@ -285,6 +326,7 @@ int main(int argc, char** argv) {
       try {
         prepare_output(out, args.overwrite, restart, cfg.resolved_yaml);
         if (!restart) std::ofstream(out / "config.resolved.yaml") << resolved;
+        record_provenance(out, provenance(argc, argv, size, started), restart);
       } catch (const std::exception& e) {
         ok = 0;
         err = e.what();
@@ -311,18 +353,18 @@ int main(int argc, char** argv) {
                                s.particle_steps_per_second, s.neighbour_visits_per_second));
     log_line(comm, "uwx: open in ParaView: " + s.xmf_path);
     log_line(comm, "uwx: to continue: --restart " + s.checkpoint);
-  } catch (const ConfigError& e) {
-    if (rank == 0) std::fprintf(stderr, "uwx: error: %s\n", e.what());
+  } catch (const ConfigError& e) {  // cli::UsageError included
+    if (rank == 0) fmt::print(stderr, "uwx: error: {}\n", e.what());
     rc = 2;
   } catch (const StateError& e) {
     if (size > 1)
-      std::fprintf(stderr, "uwx: error (rank %d of %d): %s\n", rank, size, e.what());
+      fmt::print(stderr, "uwx: error (rank {} of {}): {}\n", rank, size, e.what());
     else
-      std::fprintf(stderr, "uwx: error: %s\n", e.what());
+      fmt::print(stderr, "uwx: error: {}\n", e.what());
     rc = 3;
     if (size > 1) MPI_Abort(comm, rc);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "uwx: error (rank %d of %d): %s\n", rank, size, e.what());
+    fmt::print(stderr, "uwx: error (rank {} of {}): {}\n", rank, size, e.what());
     rc = 1;
     if (size > 1) MPI_Abort(comm, rc);
   }

@@ -357,13 +357,24 @@ uwx_bad_input(set_with_check ARGS --check --set materials.water.density=-1
 
 # The command line.
 uwx_bad_input(unknown_option ARGS --frobnicate
-  EXPECT "unknown option --frobnicate" "usage: uwx CASE.yaml")
+  EXPECT "unknown option --frobnicate" "usage: uwx CASE.yaml" "uwx --help lists the options")
 uwx_bad_input(option_without_value CMDLINE case.yaml -o
-  EXPECT "-o: needs a value")
+  EXPECT "--output: 1 required DIR missing" "usage: uwx CASE.yaml")
+uwx_bad_input(set_without_argument CMDLINE case.yaml --set
+  EXPECT "--set: 1 required k=v missing")
 uwx_bad_input(no_case_file CMDLINE --quiet
-  EXPECT "no case file given")
+  EXPECT "no case file given" "usage: uwx CASE.yaml")
 uwx_bad_input(two_case_files CMDLINE case.yaml case.yaml -o out
-  EXPECT "more than one case file given")
+  EXPECT "more than one case file given (case.yaml, case.yaml)")
+# Options before the case file, the --opt=value forms, and --set taking one argument only (the
+# case file after it stays the case file).
+uwx_bad_input(options_in_any_order EXIT 0
+  CMDLINE --set particles.spacing=0.1 case.yaml --set=time.end=0.02 --output=out --check
+  EXPECT "particles: 25")
+uwx_bad_input(help CMDLINE --help EXIT 0
+  EXPECT "usage: uwx CASE.yaml" "--restart FILE" "--overwrite")
+uwx_bad_input(version CMDLINE --version EXIT 0
+  EXPECT "uwx 0." " (git ")
 
 # The output folder holds an earlier run: refused without --overwrite, its files untouched.
 uwx_bad_input(checkpoint_every_without_unit EDIT "  interval: 0.005" "  interval: 0.005\ncheckpoint:\n  every: 100"

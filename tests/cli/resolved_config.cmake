@@ -35,6 +35,26 @@ foreach(re "\ncase: quickstart\n" "\n  end: 0\\.002\n" "\n  reorder_every: 20\n"
   endif()
 endforeach()
 
+# provenance.txt: the version and git commit of the binary (as --version prints them), the
+# command line and the rank count.
+execute_process(COMMAND "${UWX}" --version RESULT_VARIABLE rc OUTPUT_VARIABLE version_line)
+if(NOT rc EQUAL 0 OR NOT version_line MATCHES "^uwx ([0-9.]+) \\(git ([^,)]+)")
+  fail("uwx --version exited ${rc}: ${version_line}")
+endif()
+set(want_version "${CMAKE_MATCH_1}")
+set(want_commit "${CMAKE_MATCH_2}")
+if(NOT EXISTS "${run}/provenance.txt")
+  fail("no ${run}/provenance.txt")
+endif()
+file(READ "${run}/provenance.txt" provenance)
+foreach(re "^program: uwx\n" "\nversion: ${want_version}\n" "\ncommit: ${want_commit}\n"
+        "\ncommand: [^\n]*quickstart\\.yaml --set time\\.end=0\\.002 --quiet -o "
+        "\nranks: 1\n" "\nstart: [0-9-]+T[0-9:]+Z\n$")
+  if(NOT provenance MATCHES "${re}")
+    fail("provenance.txt does not match \"${re}\":\n${provenance}")
+  endif()
+endforeach()
+
 # The field files: the .xmf names the .h5 files, which exist.
 if(NOT EXISTS "${run}/quickstart.xmf")
   fail("no ${run}/quickstart.xmf")
@@ -80,6 +100,12 @@ endif()
 file(READ "${run}/config.resolved.yaml" resolved)
 if(NOT resolved MATCHES "\n  end: 0\\.001\n")
   fail("--overwrite did not replace config.resolved.yaml:\n${resolved}")
+endif()
+file(READ "${run}/provenance.txt" provenance)
+string(REGEX MATCHALL "program: uwx" blocks "${provenance}")
+list(LENGTH blocks n_blocks)
+if(NOT n_blocks EQUAL 1 OR NOT provenance MATCHES "time\\.end=0\\.001")
+  fail("--overwrite did not replace provenance.txt:\n${provenance}")
 endif()
 file(GLOB stray LIST_DIRECTORIES true "${WORK}/*")
 list(REMOVE_ITEM stray "${run}")

@@ -124,6 +124,11 @@ file(READ "${run}/config.resolved.yaml" resolved)
 if(NOT resolved MATCHES "\n  end: 0\\.1\n")
   fail("config.resolved.yaml was not updated to the restarted case:\n${resolved}")
 endif()
+# provenance.txt: the first run's block, then the restart's.
+file(READ "${run}/provenance.txt" provenance)
+if(NOT provenance MATCHES "^program: uwx\n.*time\\.end=0\\.05.*\n\nprogram: uwx\n.*--restart")
+  fail("provenance.txt does not hold the first run's block and then the restart's:\n${provenance}")
+endif()
 
 # 4. One uninterrupted run to 0.1 s gives the same diagnostics and index, byte for byte.
 uwx("${case}" --set time.end=0.1 --quiet -o "${WORK}/straight")
