@@ -5,11 +5,13 @@
 //                                                 empirical Rmax, period; with --R0 or --P0 also
 //                                                 the Rayleigh-Plesset run from the K1-law state
 // Exit codes: 0 done, 1 the integration failed, 2 bad arguments.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,132 +19,147 @@
 
 #include "bubble/empirical.hpp"
 #include "bubble/rayleigh_plesset.hpp"
+#include "cli.hpp"
 #include "io/format_double.hpp"
 
 using namespace uwx::bubble;
+namespace cli = uwx::cli;
 
 namespace {
 
-const char* kUsage =
+const char* kSynopsis =
     "usage: uwx-rp --P0 PA --R0 M --depth M [options]\n"
-    "       uwx-rp --charge KG --depth M [--R0 M | --P0 PA] [options]\n"
-    "  --P0 PA              initial gas pressure (with --charge and no --R0: R0 from the K1 law)\n"
-    "  --R0 M               initial bubble radius, at rest (with --charge and no --P0: P0 from\n"
-    "                       the K1 law)\n"
-    "  --charge KG          TNT mass: empirical Rmax, period and K1 (thesis eqs. 2.1, 2.2)\n"
-    "  --depth M            depth of the charge below the free surface (required)\n"
-    "  --rho KG/M3          liquid density (default 1000)\n"
-    "  --patm PA            atmospheric pressure (default 101325)\n"
-    "  --g M/S2             gravity (default 9.81); P_ref = patm + rho g depth\n"
-    "  --gamma G            polytropic exponent of the gas (default 1.25)\n"
-    "  --viscosity PAS      liquid dynamic viscosity (default 0)\n"
-    "  --surface-tension NM surface tension (default 0)\n"
-    "  --keller-miksis      also solve Keller-Miksis (liquid compressibility)\n"
-    "  --c M/S              liquid sound speed for Keller-Miksis (default 1500)\n"
-    "  --k1 K               K1 of the gas law p = K1 (W/V)^1.25 [Pa (kg/m^3)^-1.25] (1.396e5)\n"
-    "  --kr K               Rmax constant K_R [m^(4/3) kg^(-1/3)] (default 3.38)\n"
-    "  --kt K               period constant K_T [s m^(5/6) kg^(-1/3)] (default 2.11)\n"
-    "  --rtol T             relative tolerance of the integration (default 1e-10)\n"
-    "  --csv FILE           write the history t,R,Rdot,P_gas (Keller-Miksis's with\n"
-    "                       --keller-miksis) to FILE\n"
-    "  -h, --help           this text\n";
-
-struct BadArgument : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+    "       uwx-rp --charge KG --depth M [--R0 M | --P0 PA] [options]";
 
 struct Args {
   std::optional<double> p0, r0, charge, depth, c;
   RpParams rp;
   BubbleConstants constants;
   RpOptions options;
-  bool keller_miksis = false, help = false;
+  bool keller_miksis = false;
   std::string csv;
+  std::string print_and_exit;  ///< the text of --help or --version
 };
 
-// A number option: its unit for the messages and whether zero is allowed.
-struct NumberOption {
+// What a number option holds: its unit for the messages and whether zero is allowed.
+struct Quantity {
   const char* unit;
   bool zero_allowed;
-  double* target;
-  std::optional<double>* optional_target;
 };
 
-double parse_number(const std::string& opt, const std::string& text, const NumberOption& o) {
+/// What is wrong with `text` as a value of a `q` option; "" when nothing is. Plain numbers
+/// only: a unit suffix, "inf" or "nan" is refused.
+std::string number_problem(const std::string& text, Quantity q) {
   double v = 0.0;
   const char* end = text.data() + text.size();
   const auto res = std::from_chars(text.data(), end, v);
-  const std::string want = std::string("expected a ") +
-                           (o.zero_allowed ? "number >= 0" : "positive number") + " in " + o.unit;
+  const std::string want = fmt::format("expected a {} in {}",
+                                       q.zero_allowed ? "number >= 0" : "positive number", q.unit);
   if (text.empty() || res.ec != std::errc() || res.ptr != end || !std::isfinite(v))
-    throw BadArgument(opt + ": " + want + ", got \"" + text + "\"");
-  if (v < 0.0 || (v == 0.0 && !o.zero_allowed))
-    throw BadArgument(opt + ": " + want + ", got " + text);
+    return fmt::format("{}, got \"{}\"", want, text);
+  if (v < 0.0 || (v == 0.0 && !q.zero_allowed)) return fmt::format("{}, got {}", want, text);
+  return "";
+}
+
+/// The value of a text that number_problem() passed. std::from_chars rounds once, to the
+/// nearest double (CLI11's own conversion goes through long double).
+double to_number(const std::string& text) {
+  double v = 0.0;
+  std::from_chars(text.data(), text.data() + text.size(), v);
   return v;
+}
+
+/// A number option NAME (shown as NAME VALUE_NAME in the help) checked as a `q`, whose value
+/// goes to `store`.
+void add_number(CLI::App& app, const std::string& name, const std::string& value_name,
+                const std::string& help, Quantity q, std::function<void(double)> store) {
+  app.add_option_function<std::string>(
+         name, [store](const std::string& text) { store(to_number(text)); }, help)
+      ->type_name(value_name)
+      ->check(CLI::Validator([q](std::string& text) { return number_problem(text, q); }, ""));
+}
+
+/// The options, each writing into `a` (whose members hold the defaults the help quotes).
+void add_options(CLI::App& app, Args& a) {
+  const auto to = [](std::optional<double>& target) { return [&target](double v) { target = v; }; };
+  const auto into = [](double& target) { return [&target](double v) { target = v; }; };
+  add_number(app, "--P0", "PA",
+             "initial gas pressure (with --charge and no --R0: R0 from the K1 law)", {"Pa", true},
+             to(a.p0));
+  add_number(app, "--R0", "M",
+             "initial bubble radius, at rest (with --charge and no --P0: P0 from the K1 law)",
+             {"m", false}, to(a.r0));
+  add_number(app, "--charge", "KG",
+             "TNT mass: empirical Rmax, period and K1 (thesis eqs. 2.1, 2.2)", {"kg", false},
+             to(a.charge));
+  add_number(app, "--depth", "M", "depth of the charge below the free surface (required)",
+             {"m", true}, to(a.depth));
+  add_number(app, "--rho", "KG/M3", fmt::format("liquid density (default {:g})", a.rp.rho),
+             {"kg/m^3", false}, into(a.rp.rho));
+  add_number(app, "--patm", "PA", fmt::format("atmospheric pressure (default {:g})", a.rp.p_atm),
+             {"Pa", true}, into(a.rp.p_atm));
+  add_number(app, "--g", "M/S2",
+             fmt::format("gravity (default {:g}); P_ref = patm + rho g depth", a.rp.g),
+             {"m/s^2", true}, into(a.rp.g));
+  add_number(app, "--gamma", "G",
+             fmt::format("polytropic exponent of the gas (default {:g})", a.rp.gamma),
+             {"(no unit)", false}, into(a.rp.gamma));
+  add_number(app, "--viscosity", "PAS",
+             fmt::format("liquid dynamic viscosity (default {:g})", a.rp.mu), {"Pa s", true},
+             into(a.rp.mu));
+  add_number(app, "--surface-tension", "NM",
+             fmt::format("surface tension (default {:g})", a.rp.sigma), {"N/m", true},
+             into(a.rp.sigma));
+  app.add_flag("--keller-miksis", a.keller_miksis,
+               "also solve Keller-Miksis (liquid compressibility)")
+      ->disable_flag_override();
+  add_number(app, "--c", "M/S",
+             fmt::format("liquid sound speed for Keller-Miksis (default {:g})", a.rp.c),
+             {"m/s", false}, to(a.c));
+  add_number(app, "--k1", "K",
+             fmt::format("K1 of the gas law p = K1 (W/V)^1.25 [Pa (kg/m^3)^-1.25] (default {:g})",
+                         a.constants.k1),
+             {"Pa (kg/m^3)^-1.25", false}, into(a.constants.k1));
+  add_number(app, "--kr", "K",
+             fmt::format("Rmax constant K_R [m^(4/3) kg^(-1/3)] (default {:g})", a.constants.k_r),
+             {"m^(4/3) kg^(-1/3)", false}, into(a.constants.k_r));
+  add_number(
+      app, "--kt", "K",
+      fmt::format("period constant K_T [s m^(5/6) kg^(-1/3)] (default {:g})", a.constants.k_t),
+      {"s m^(5/6) kg^(-1/3)", false}, into(a.constants.k_t));
+  add_number(app, "--rtol", "T",
+             fmt::format("relative tolerance of the integration (default {:g})", a.options.rtol),
+             {"(no unit)", false}, into(a.options.rtol));
+  app.add_option("--csv", a.csv,
+                 "write the history t,R,Rdot,P_gas (Keller-Miksis's with "
+                 "--keller-miksis) to FILE")
+      ->type_name("FILE");
 }
 
 Args parse_args(int argc, char** argv) {
   Args a;
-  const std::map<std::string, NumberOption> numbers = {
-      {"--P0", {"Pa", true, nullptr, &a.p0}},
-      {"--R0", {"m", false, nullptr, &a.r0}},
-      {"--charge", {"kg", false, nullptr, &a.charge}},
-      {"--depth", {"m", true, nullptr, &a.depth}},
-      {"--c", {"m/s", false, nullptr, &a.c}},
-      {"--rho", {"kg/m^3", false, &a.rp.rho, nullptr}},
-      {"--patm", {"Pa", true, &a.rp.p_atm, nullptr}},
-      {"--g", {"m/s^2", true, &a.rp.g, nullptr}},
-      {"--gamma", {"(no unit)", false, &a.rp.gamma, nullptr}},
-      {"--viscosity", {"Pa s", true, &a.rp.mu, nullptr}},
-      {"--surface-tension", {"N/m", true, &a.rp.sigma, nullptr}},
-      {"--k1", {"Pa (kg/m^3)^-1.25", false, &a.constants.k1, nullptr}},
-      {"--kr", {"m^(4/3) kg^(-1/3)", false, &a.constants.k_r, nullptr}},
-      {"--kt", {"s m^(5/6) kg^(-1/3)", false, &a.constants.k_t, nullptr}},
-      {"--rtol", {"(no unit)", false, &a.options.rtol, nullptr}},
-  };
-  for (int k = 1; k < argc; ++k) {
-    std::string s = argv[k];
-    std::optional<std::string> inline_value;
-    if (const auto eq = s.find('='); s.rfind("--", 0) == 0 && eq != std::string::npos) {
-      inline_value = s.substr(eq + 1);
-      s = s.substr(0, eq);
-    }
-    auto value = [&]() {
-      if (inline_value) return *inline_value;
-      if (k + 1 >= argc) throw BadArgument(s + ": needs a value");
-      return std::string(argv[++k]);
-    };
-    if (const auto it = numbers.find(s); it != numbers.end()) {
-      const double v = parse_number(s, value(), it->second);
-      if (it->second.target) *it->second.target = v;
-      if (it->second.optional_target) *it->second.optional_target = v;
-    } else if (s == "--csv") {
-      a.csv = value();
-      if (a.csv.empty()) throw BadArgument("--csv: needs a file name");
-    } else if (s == "--keller-miksis" && !inline_value) {
-      a.keller_miksis = true;
-    } else if ((s == "-h" || s == "--help") && !inline_value) {
-      a.help = true;
-    } else {
-      throw BadArgument("unknown option " + std::string(argv[k]) + "\n" + kUsage);
-    }
+  cli::CommandLine cl("uwx-rp", kSynopsis);
+  add_options(cl.app(), a);
+  if (const std::optional<std::string> text = cl.parse(argc, argv)) {
+    a.print_and_exit = *text;
+    return a;
   }
-  if (a.help) return a;
-  if (!a.depth) throw BadArgument(std::string("--depth: required\n") + kUsage);
+  if (cl.app().count("--csv") > 0 && a.csv.empty())
+    throw cli::UsageError("--csv: needs a file name");
+  if (!a.depth) throw cl.usage_error("--depth: required");
   if (!a.charge && !(a.p0 && a.r0))
-    throw BadArgument(std::string("give --P0 and --R0 (a gas state), or --charge\n") + kUsage);
-  if (a.c && !a.keller_miksis) throw BadArgument("--c: only with --keller-miksis");
+    throw cl.usage_error("give --P0 and --R0 (a gas state), or --charge");
+  if (a.c && !a.keller_miksis) throw cli::UsageError("--c: only with --keller-miksis");
   if (!a.csv.empty() && !(a.p0 || a.r0))
-    throw BadArgument("--csv: needs a Rayleigh-Plesset run (give --R0 or --P0)");
+    throw cli::UsageError("--csv: needs a Rayleigh-Plesset run (give --R0 or --P0)");
   a.rp.depth = *a.depth;
   if (a.c) a.rp.c = *a.c;
   return a;
 }
 
+/// The text of every value uwx-rp prints (6 significant digits).
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return fmt::format("{:.6g}", v);
 }
 
 void write_history(const std::string& path, const RpResult& r) {
@@ -163,24 +180,20 @@ int run(const Args& a) {
     rp.p0 = a.p0 ? *a.p0 : k1_law_pressure(*a.charge, sphere_volume(*a.r0), a.constants);
     rp.r0 = a.r0 ? *a.r0 : sphere_radius(k1_law_volume(*a.charge, *a.p0, a.constants));
   }
-  std::printf("uwx-rp: depth %s m, P_ref = patm + rho g D = %s Pa, rho %s kg/m^3, gamma %s\n",
-              num(rp.depth).c_str(), num(rp.p_ref()).c_str(), num(rp.rho).c_str(),
-              num(rp.gamma).c_str());
+  fmt::print("uwx-rp: depth {} m, P_ref = patm + rho g D = {} Pa, rho {} kg/m^3, gamma {}\n",
+             num(rp.depth), num(rp.p_ref()), num(rp.rho), num(rp.gamma));
   if (have_state)
-    std::printf("  initial state: P0 = %s Pa, R0 = %s m%s\n", num(rp.p0).c_str(),
-                num(rp.r0).c_str(),
-                a.p0 && a.r0 ? "" : (a.p0 ? " (R0 from the K1 law)" : " (P0 from the K1 law)"));
+    fmt::print("  initial state: P0 = {} Pa, R0 = {} m{}\n", num(rp.p0), num(rp.r0),
+               a.p0 && a.r0 ? "" : (a.p0 ? " (R0 from the K1 law)" : " (P0 from the K1 law)"));
   if (a.charge) {
-    std::printf("  charge %s kg TNT: K_R = %s, K_T = %s, K1 = %s\n", num(*a.charge).c_str(),
-                num(a.constants.k_r).c_str(), num(a.constants.k_t).c_str(),
-                num(a.constants.k1).c_str());
+    fmt::print("  charge {} kg TNT: K_R = {}, K_T = {}, K1 = {}\n", num(*a.charge),
+               num(a.constants.k_r), num(a.constants.k_t), num(a.constants.k1));
     if (a.p0 && a.r0)
-      std::printf("  K1 of the state: %s Pa (kg/m^3)^-1.25\n",
-                  num(k1_from_state(*a.charge, rp.p0, rp.r0, a.constants.gamma_g)).c_str());
+      fmt::print("  K1 of the state: {} Pa (kg/m^3)^-1.25\n",
+                 num(k1_from_state(*a.charge, rp.p0, rp.r0, a.constants.gamma_g)));
   }
   if (rp.mu > 0.0 || rp.sigma > 0.0)
-    std::printf("  viscosity %s Pa s, surface tension %s N/m\n", num(rp.mu).c_str(),
-                num(rp.sigma).c_str());
+    fmt::print("  viscosity {} Pa s, surface tension {} N/m\n", num(rp.mu), num(rp.sigma));
 
   std::vector<std::string> heads;
   std::vector<RpResult> results;
@@ -200,16 +213,17 @@ int run(const Args& a) {
     emp_period = first_period(*a.charge, rp.depth, a.constants);
   }
 
-  std::printf("\n%-24s", "quantity");
-  for (const auto& h : heads) std::printf(" %20s", h.c_str());
-  if (a.charge) std::printf(" %20s", "empirical");
-  std::printf("\n");
+  // A table: the quantity's name, then one right-aligned column per model.
+  fmt::print("\n{:<24}", "quantity");
+  for (const auto& h : heads) fmt::print(" {:>20}", h);
+  if (a.charge) fmt::print(" {:>20}", "empirical");
+  fmt::print("\n");
   auto row = [&](const char* name, auto of_result, std::optional<double> empirical) {
     if (results.empty() && !empirical) return;
-    std::printf("%-24s", name);
-    for (const auto& r : results) std::printf(" %20s", num(of_result(r)).c_str());
-    if (a.charge) std::printf(" %20s", empirical ? num(*empirical).c_str() : "-");
-    std::printf("\n");
+    fmt::print("{:<24}", name);
+    for (const auto& r : results) fmt::print(" {:>20}", num(of_result(r)));
+    if (a.charge) fmt::print(" {:>20}", empirical ? num(*empirical) : "-");
+    fmt::print("\n");
   };
   std::optional<double> emp_half, emp_p;
   if (emp_period) emp_half = 0.5 * *emp_period;
@@ -239,7 +253,7 @@ int run(const Args& a) {
     o.history = true;
     o.max_step = results.back().period / 2000.0;
     write_history(a.csv, solve_rayleigh_plesset(rp, o));
-    std::printf("\nhistory (%s) written to %s\n", heads.back().c_str(), a.csv.c_str());
+    fmt::print("\nhistory ({}) written to {}\n", heads.back(), a.csv);
   }
   return 0;
 }
@@ -250,21 +264,21 @@ int main(int argc, char** argv) {
   Args a;
   try {
     a = parse_args(argc, argv);
-  } catch (const BadArgument& e) {
-    std::fprintf(stderr, "uwx-rp: %s\n", e.what());
+  } catch (const cli::UsageError& e) {
+    fmt::print(stderr, "uwx-rp: {}\n", e.what());
     return 2;
   }
-  if (a.help) {
-    std::fputs(kUsage, stdout);
+  if (!a.print_and_exit.empty()) {
+    std::fputs(a.print_and_exit.c_str(), stdout);
     return 0;
   }
   try {
     return run(a);
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "uwx-rp: %s\n", e.what());
+    fmt::print(stderr, "uwx-rp: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "uwx-rp: %s\n", e.what());
+    fmt::print(stderr, "uwx-rp: {}\n", e.what());
     return 1;
   }
 }

@@ -21,7 +21,12 @@ uwx_rp_bad(unit_suffix EXPECT "--depth: expected a number >= 0 in m, got \"3.5m\
            ARGS --P0 8e7 --R0 0.04 --depth 3.5m)
 uwx_rp_bad(negative_radius EXPECT "--R0: expected a positive number in m, got -0.04"
            ARGS --P0 8e7 --R0 -0.04 --depth 3.5)
-uwx_rp_bad(missing_value EXPECT "--rho: needs a value" ARGS --P0 8e7 --R0 0.04 --depth 3.5 --rho)
+uwx_rp_bad(missing_value EXPECT "--rho: 1 required KG/M3 missing"
+           ARGS --P0 8e7 --R0 0.04 --depth 3.5 --rho)
+uwx_rp_bad(not_finite EXPECT "--depth: expected a number >= 0 in m, got \"inf\""
+           ARGS --P0 8e7 --R0 0.04 --depth inf)
+uwx_rp_bad(flag_with_value EXPECT "keller-miksis"
+           ARGS --P0 8e7 --R0 0.04 --depth 3.5 --keller-miksis=no)
 uwx_rp_bad(missing_depth EXPECT "--depth: required" ARGS --P0 8e7 --R0 0.04)
 uwx_rp_bad(no_state EXPECT "give --P0 and --R0" ARGS --P0 8e7 --depth 3.5)
 uwx_rp_bad(c_without_km EXPECT "--c: only with --keller-miksis"
@@ -29,7 +34,11 @@ uwx_rp_bad(c_without_km EXPECT "--c: only with --keller-miksis"
 uwx_rp_bad(equilibrium EXPECT "equilibrium" ARGS --P0 101325 --R0 0.04 --depth 0)
 
 uwx_rp_run(--help)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "usage: uwx-rp")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "usage: uwx-rp" OR NOT out MATCHES "--keller-miksis")
   set(failures "${failures}\n  --help: exit ${rc}, stdout: ${out}")
+endif()
+uwx_rp_run(--version)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^uwx-rp [0-9.]+ \\(git [^)]+\\)\n$")
+  set(failures "${failures}\n  --version: exit ${rc}, stdout: ${out}")
 endif()
 uwx_rp_finish(uwx_rp_bad_args)
