@@ -135,6 +135,119 @@ std::string adopt_field_files(std::vector<XdmfStep>& steps, const std::string& f
   return out.string();
 }
 
+/// Each diagnostics table with its CSV writer, in row order.
+using OpenTables = std::vector<std::pair<std::unique_ptr<Table>, CsvWriter>>;
+
+/// Open the stage's tables in `out`: new files, or with a restart's `meta` each cut to the length
+/// the checkpoint recorded under its name and continued (collective).
+OpenTables open_tables(Stage& stage, const fs::path& out, const CheckpointMeta* meta,
+                       MPI_Comm comm) {
+  OpenTables tables;
+  for (std::unique_ptr<Table>& t : stage.tables(out.string(), meta != nullptr)) {
+    const std::string path = (out / t->file_name()).string();
+    if (!meta) {
+      CsvWriter csv(path, t->columns(), comm);
+      tables.emplace_back(std::move(t), std::move(csv));
+      continue;
+    }
+    const auto kept = meta->table_bytes.find(t->file_name());
+    CsvWriter csv = CsvWriter::append(path, t->columns(), comm,
+                                      kept == meta->table_bytes.end() ? 0 : kept->second);
+    t->resumed(path, comm);
+    tables.emplace_back(std::move(t), std::move(csv));
+  }
+  return tables;
+}
+
+/// A restart: the stage from the checkpoint, the schedule, config.resolved.yaml and the XDMF
+/// index with the earlier field files (collective). Returns the checkpoint's metadata.
+CheckpointMeta resume_run(Stage& stage, XdmfSeries& series, Schedule& sched, const CaseConfig& cfg,
+                          const RunOptions& opt, const fs::path& out, MPI_Comm comm) {
+  CheckpointMeta meta = stage.restore(opt.restart_file);
+  std::vector<XdmfStep> steps;
+  try {
+    steps = decode_xdmf_steps(meta.xdmf_series);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError("checkpoint '" + opt.restart_file + "': " + e.what());
+  }
+  sched = resume_schedule(meta, cfg);
+  if (!opt.resolved_config_text.empty())
+    write_text_file(out / "config.resolved.yaml", opt.resolved_config_text, comm);
+  const std::string from_dir = fs::path(opt.restart_file).parent_path().string();
+  const std::string recorded_dir = adopt_field_files(steps, from_dir, out, comm);
+  const std::size_t left_out = series.resume(std::move(steps), recorded_dir);
+  if (left_out > 0)
+    log_line(comm, fmt::format("uwx: warning: {} earlier field files recorded in the checkpoint "
+                               "are missing; the index lists the others",
+                               left_out));
+  return meta;
+}
+
+/// The progress line: step, time, dt and its limit, the rate since the last line, and the
+/// expected time left (to time.end, or to where a table ends the run: time.stop_at: rebound).
+std::string progress_line(const Stage& stage, const OpenTables& tables, const CaseConfig& cfg,
+                          double dt, double steps_per_s, double sim_rate) {
+  std::string eta = format_duration((cfg.t_end - stage.time()) / sim_rate);
+  for (const auto& [table, csv] : tables)
+    if (const std::optional<double> t_end = table->expected_end()) {
+      if (std::isnan(*t_end)) {
+        eta.insert(0, "<= ");  // not known yet: at most to time.end
+      } else {
+        const double left = std::max(0.0, std::min(*t_end, cfg.t_end) - stage.time());
+        eta = fmt::format("~{} (rebound)", format_duration(left / sim_rate));
+      }
+    }
+  return fmt::format(
+      "{} step {:7}  t = {:.6e} s  dt = {:.3e} s ({})  N = {}  {:.3e} "
+      "particle-steps/s  ETA {}",
+      stage.label(), stage.steps(), stage.time(), dt, limiting(stage.last_dt_limits()),
+      stage.global_count(), steps_per_s * static_cast<double>(stage.global_count()), eta);
+}
+
+/// The run's figures (collective), and the log lines of its end: reflected wall crossings, and
+/// on several ranks the exchange/compute split and the halo size (per-rank means and maxima).
+RunSummary summarise(const Stage& stage, long first_step, double wall_seconds,
+                     unsigned long long visits0, MPI_Comm comm) {
+  RunSummary s;
+  s.particles = stage.global_count();
+  s.first_step = first_step;
+  s.steps = stage.steps();
+  s.t_end = stage.time();
+  s.wall_seconds = wall_seconds;
+  const double wall = std::max(s.wall_seconds, 1e-9);
+  s.particle_steps_per_second = (s.steps - first_step) * static_cast<double>(s.particles) / wall;
+  s.evaluations = stage.counters().evaluations;
+  unsigned long long visits[2] = {stage.counters().neighbour_visits,
+                                  stage.counters().neighbour_visits - visits0};
+  unsigned long long total_visits[2] = {0, 0};
+  MPI_Allreduce(visits, total_visits, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  s.neighbour_visits = total_visits[0];
+  s.neighbour_visits_per_second = total_visits[1] / wall;
+  s.transition = stage.transition();
+  unsigned long long counts[3] = {stage.counters().wall_putbacks, stage.counters().migrated, 0};
+  unsigned long long totals[3] = {0, 0, 0};
+  MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  if (totals[0] > 0)
+    log_line(comm, fmt::format("uwx: warning: {} particle crossings of a wall were reflected back",
+                               totals[0]));
+  if (stage.ranks() > 1) {
+    const StageTimers& tm = stage.timers();
+    const double evals = std::max<double>(1.0, static_cast<double>(stage.counters().evaluations));
+    double local[3] = {tm.exchange_seconds, tm.compute_seconds, tm.halo_ghosts / evals};
+    double sum[3], mx[3];
+    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, comm);
+    MPI_Allreduce(local, mx, 3, MPI_DOUBLE, MPI_MAX, comm);
+    const int P = stage.ranks();
+    log_line(comm, fmt::format("uwx: {} ranks: {} particle migrations, {} rebalances; per rank: "
+                               "exchange {:.2f} s (max {:.2f}), compute {:.2f} s (max {:.2f}), "
+                               "{:.0f} halo ghosts per evaluation (max {:.0f}, {:.2f} MB received)",
+                               P, totals[1], stage.counters().rebalances, sum[0] / P, mx[0],
+                               sum[1] / P, mx[1], sum[2] / P, mx[2],
+                               sum[2] / P * stage.halo_bytes_per_ghost() * 1e-6));
+  }
+  return s;
+}
+
 RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
   const fs::path out(opt.out_dir);
   const StopSignals signals;  // SIGTERM / SIGUSR1: checkpoint and stop (docs/input.md "--restart")
@@ -142,46 +255,18 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
   const std::unique_ptr<Stage> stage = make_stage(cfg, comm);
   XdmfSeries series((out / (cfg.name + ".xmf")).string(), comm);
   Schedule sched{cfg.output_interval, cfg.diagnostics_interval};
-  // Each diagnostics table with its CSV writer, in row order.
-  std::vector<std::pair<std::unique_ptr<Table>, CsvWriter>> tables;
+  OpenTables tables;
   if (restart) {
-    const CheckpointMeta meta = stage->restore(opt.restart_file);
-    std::vector<XdmfStep> steps;
-    try {
-      steps = decode_xdmf_steps(meta.xdmf_series);
-    } catch (const std::invalid_argument& e) {
-      throw CheckpointError("checkpoint '" + opt.restart_file + "': " + e.what());
-    }
-    sched = resume_schedule(meta, cfg);
-    if (!opt.resolved_config_text.empty())
-      write_text_file(out / "config.resolved.yaml", opt.resolved_config_text, comm);
-    const std::string from_dir = fs::path(opt.restart_file).parent_path().string();
-    const std::string recorded_dir = adopt_field_files(steps, from_dir, out, comm);
-    const std::size_t left_out = series.resume(std::move(steps), recorded_dir);
-    if (left_out > 0)
-      log_line(comm, fmt::format("uwx: warning: {} earlier field files recorded in the checkpoint "
-                                 "are missing; the index lists the others",
-                                 left_out));
-    for (std::unique_ptr<Table>& t : stage->tables(out.string(), true)) {
-      const std::string path = (out / t->file_name()).string();
-      const auto kept = meta.table_bytes.find(t->file_name());
-      CsvWriter csv = CsvWriter::append(path, t->columns(), comm,
-                                        kept == meta.table_bytes.end() ? 0 : kept->second);
-      t->resumed(path, comm);
-      tables.emplace_back(std::move(t), std::move(csv));
-    }
+    const CheckpointMeta meta = resume_run(*stage, series, sched, cfg, opt, out, comm);
+    tables = open_tables(*stage, out, &meta, comm);
   } else {
     stage->init();
-    for (std::unique_ptr<Table>& t : stage->tables(out.string(), false)) {
-      CsvWriter csv((out / t->file_name()).string(), t->columns(), comm);
-      tables.emplace_back(std::move(t), std::move(csv));
-    }
+    tables = open_tables(*stage, out, nullptr, comm);
   }
-  const std::uint64_t n = stage->global_count();
   const long first_step = stage->steps();
   log_line(comm, fmt::format("uwx: {}: {} particles, {}D, kernel {}, h = {:.4g} m, {}, {} rank(s)",
-                             cfg.name, n, stage->dimension(), stage->kernel_name(), stage->h(),
-                             stage->name(), stage->ranks()));
+                             cfg.name, stage->global_count(), stage->dimension(),
+                             stage->kernel_name(), stage->h(), stage->name(), stage->ranks()));
   if (restart)
     log_line(comm, fmt::format("uwx: restarted from {}: step {}, t = {:.6g} s", opt.restart_file,
                                first_step, stage->time()));
@@ -269,24 +354,8 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     }
     if (opt.progress && seconds_since(last_progress) >= cfg.progress_seconds) {
       const double wall = seconds_since(last_progress);
-      const double rate = (stage->steps() - last_steps) * static_cast<double>(n) / wall;
-      const double sim_rate = (stage->time() - last_t) / wall;
-      // A table that ends the run (time.stop_at: rebound): at most to time.end until it knows
-      // when, then to that time.
-      std::string eta = format_duration((cfg.t_end - stage->time()) / sim_rate);
-      for (const auto& [table, csv] : tables)
-        if (const std::optional<double> t_reb = table->expected_end()) {
-          if (std::isnan(*t_reb)) {
-            eta.insert(0, "<= ");
-          } else {
-            const double left = std::max(0.0, std::min(*t_reb, cfg.t_end) - stage->time());
-            eta = fmt::format("~{} (rebound)", format_duration(left / sim_rate));
-          }
-        }
-      log_line(comm, fmt::format("{} step {:7}  t = {:.6e} s  dt = {:.3e} s ({})  N = {}  {:.3e} "
-                                 "particle-steps/s  ETA {}",
-                                 stage->label(), stage->steps(), stage->time(), dt,
-                                 limiting(stage->last_dt_limits()), n, rate, eta));
+      log_line(comm, progress_line(*stage, tables, cfg, dt, (stage->steps() - last_steps) / wall,
+                                   (stage->time() - last_t) / wall));
       last_progress = Clock::now();
       last_steps = stage->steps();
       last_t = stage->time();
@@ -297,47 +366,10 @@ RunSummary run_stage(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm
     if (opt.final_checkpoint) write_ckpt();  // the end state, to continue with a later time.end
   }
 
-  RunSummary s;
-  s.particles = n;
-  s.first_step = first_step;
-  s.steps = stage->steps();
-  s.t_end = stage->time();
-  s.wall_seconds = seconds_since(t0);
-  const double wall = std::max(s.wall_seconds, 1e-9);
-  s.particle_steps_per_second = (s.steps - first_step) * static_cast<double>(n) / wall;
-  s.evaluations = stage->counters().evaluations;
-  unsigned long long visits[2] = {stage->counters().neighbour_visits,
-                                  stage->counters().neighbour_visits - visits0};
-  unsigned long long total_visits[2] = {0, 0};
-  MPI_Allreduce(visits, total_visits, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-  s.neighbour_visits = total_visits[0];
-  s.neighbour_visits_per_second = total_visits[1] / wall;
+  RunSummary s = summarise(*stage, first_step, seconds_since(t0), visits0, comm);
   s.xmf_path = series.path();
   s.checkpoint = checkpoint;
   s.stopped_by_signal = stopped;
-  s.transition = stage->transition();
-  unsigned long long counts[3] = {stage->counters().wall_putbacks, stage->counters().migrated, 0};
-  unsigned long long totals[3] = {0, 0, 0};
-  MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-  if (totals[0] > 0)
-    log_line(comm, fmt::format("uwx: warning: {} particle crossings of a wall were reflected back",
-                               totals[0]));
-  if (stage->ranks() > 1) {
-    // Per-rank means and maxima of the exchange/compute split and of the halo size.
-    const StageTimers& tm = stage->timers();
-    const double evals = std::max<double>(1.0, static_cast<double>(stage->counters().evaluations));
-    double local[3] = {tm.exchange_seconds, tm.compute_seconds, tm.halo_ghosts / evals};
-    double sum[3], mx[3];
-    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, comm);
-    MPI_Allreduce(local, mx, 3, MPI_DOUBLE, MPI_MAX, comm);
-    const int P = stage->ranks();
-    log_line(comm, fmt::format("uwx: {} ranks: {} particle migrations, {} rebalances; per rank: "
-                               "exchange {:.2f} s (max {:.2f}), compute {:.2f} s (max {:.2f}), "
-                               "{:.0f} halo ghosts per evaluation (max {:.0f}, {:.2f} MB received)",
-                               P, totals[1], stage->counters().rebalances, sum[0] / P, mx[0],
-                               sum[1] / P, mx[1], sum[2] / P, mx[2],
-                               sum[2] / P * stage->halo_bytes_per_ghost() * 1e-6));
-  }
   return s;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // StageAdapter<D, S>: a solver S (BubbleStage, ShockStage) of dimension D behind the run
 // driver's interface (stage/stage.hpp), with its checkpoint I/O and its diagnostics tables.
-// Instantiated in stage_adapter_<D>d.cpp, one file per dimension.
+// Instantiated in stage_adapter_<D>d.cpp, one file per dimension (they compile in parallel).
 #include <mpi.h>
 
 #include <memory>
@@ -13,6 +13,9 @@
 #include "decomp/particle_pack.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_writer.hpp"
+#include "kernel/kernel.hpp"
+#include "stage/bubble_stage.hpp"
+#include "stage/shock_stage.hpp"
 #include "stage/stage.hpp"
 #include "stage/tables.hpp"
 
@@ -120,8 +123,18 @@ class StageAdapter final : public Stage {
   const TransitionTable<D, S>* transition_ = nullptr;
 };
 
-/// The solver of the case in D dimensions (stage_adapter_<D>d.cpp).
+/// The solver of the case in D dimensions (instantiated in stage_adapter_<D>d.cpp).
 template <int D>
-std::unique_ptr<Stage> make_stage_in(const CaseConfig& cfg, MPI_Comm comm);
+std::unique_ptr<Stage> make_stage_in(const CaseConfig& cfg, MPI_Comm comm) {
+  return with_kernel<D>(cfg.kernel, [&](auto k) -> std::unique_ptr<Stage> {
+    using K = decltype(k);
+    if (cfg.stage == StageKind::shock)
+      return std::make_unique<StageAdapter<D, ShockStage<D, K>>>(cfg, comm);
+    return std::make_unique<StageAdapter<D, BubbleStage<D, K>>>(cfg, comm);
+  });
+}
+extern template std::unique_ptr<Stage> make_stage_in<1>(const CaseConfig&, MPI_Comm);
+extern template std::unique_ptr<Stage> make_stage_in<2>(const CaseConfig&, MPI_Comm);
+extern template std::unique_ptr<Stage> make_stage_in<3>(const CaseConfig&, MPI_Comm);
 
 }  // namespace uwx

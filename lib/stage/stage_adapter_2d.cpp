@@ -1,19 +1,8 @@
 // The solvers of dimension 2 behind the run driver's interface (stage/stage_adapter.hpp).
-#include "kernel/kernel.hpp"
-#include "stage/bubble_stage.hpp"
-#include "stage/shock_stage.hpp"
 #include "stage/stage_adapter.hpp"
 
 namespace uwx {
 
-template <>
-std::unique_ptr<Stage> make_stage_in<2>(const CaseConfig& cfg, MPI_Comm comm) {
-  return with_kernel<2>(cfg.kernel, [&](auto k) -> std::unique_ptr<Stage> {
-    using K = decltype(k);
-    if (cfg.stage == StageKind::shock)
-      return std::make_unique<StageAdapter<2, ShockStage<2, K>>>(cfg, comm);
-    return std::make_unique<StageAdapter<2, BubbleStage<2, K>>>(cfg, comm);
-  });
-}
+template std::unique_ptr<Stage> make_stage_in<2>(const CaseConfig& cfg, MPI_Comm comm);
 
 }  // namespace uwx
