@@ -5,7 +5,7 @@
 //                                                 empirical Rmax, period; with --R0 or --P0 also
 //                                                 the Rayleigh-Plesset run from the K1-law state
 // Exit codes: 0 done, 1 the integration failed, 2 bad arguments.
-#include <fmt/format.h>
+#include <fmt/core.h>
 
 #include <charconv>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "core/version.hpp"
 
-#include <fmt/format.h>
+#include <fmt/core.h>
 
 #include "uwx_build_info.hpp"  // generated at build time by cmake/git_version.cmake
 

@@ -1,6 +1,6 @@
 #pragma once
 // Rank-0 console output: progress lines, stage messages, the closing summary.
-#include <fmt/format.h>
+#include <fmt/core.h>
 #include <mpi.h>
 
 #include <cstdio>

@@ -16,6 +16,7 @@
 #include "eos/eos_table.hpp"
 #include "io/case_config.hpp"
 #include "io/hdf5_writer.hpp"
+#include "kernel/kernel.hpp"
 #include "nbr/cell_list.hpp"
 #include "nbr/neighbour_list.hpp"
 #include "stage/stage_common.hpp"
@@ -99,5 +100,16 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   std::vector<Vec<D>> normal_;    ///< unit interface normal (zero: none), owned + ghosts
   std::uint64_t cavitating_ = 0;  ///< owned particles cut off at the last evaluation
 };
+
+// The skeleton of each solver is instantiated once, in bubble_stage.cpp.
+extern template class StageCore<1, BubbleStage<1, GaussianKernel<1>>>;
+extern template class StageCore<1, BubbleStage<1, WendlandC2Kernel<1>>>;
+extern template class StageCore<1, BubbleStage<1, CubicSplineKernel<1>>>;
+extern template class StageCore<2, BubbleStage<2, GaussianKernel<2>>>;
+extern template class StageCore<2, BubbleStage<2, WendlandC2Kernel<2>>>;
+extern template class StageCore<2, BubbleStage<2, CubicSplineKernel<2>>>;
+extern template class StageCore<3, BubbleStage<3, GaussianKernel<3>>>;
+extern template class StageCore<3, BubbleStage<3, WendlandC2Kernel<3>>>;
+extern template class StageCore<3, BubbleStage<3, CubicSplineKernel<3>>>;
 
 }  // namespace uwx

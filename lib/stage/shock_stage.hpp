@@ -27,6 +27,7 @@
 #include "eos/eos_table.hpp"
 #include "io/case_config.hpp"
 #include "io/hdf5_writer.hpp"
+#include "kernel/kernel.hpp"
 #include "nbr/cell_list.hpp"
 #include "phys/symmetric_kernel.hpp"
 #include "stage/stage_common.hpp"
@@ -124,5 +125,16 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   std::vector<double> de_, phi_max_;
   std::vector<double> e_start_, m_start_;
 };
+
+// The skeleton of each solver is instantiated once, in shock_stage.cpp.
+extern template class StageCore<1, ShockStage<1, GaussianKernel<1>>>;
+extern template class StageCore<1, ShockStage<1, WendlandC2Kernel<1>>>;
+extern template class StageCore<1, ShockStage<1, CubicSplineKernel<1>>>;
+extern template class StageCore<2, ShockStage<2, GaussianKernel<2>>>;
+extern template class StageCore<2, ShockStage<2, WendlandC2Kernel<2>>>;
+extern template class StageCore<2, ShockStage<2, CubicSplineKernel<2>>>;
+extern template class StageCore<3, ShockStage<3, GaussianKernel<3>>>;
+extern template class StageCore<3, ShockStage<3, WendlandC2Kernel<3>>>;
+extern template class StageCore<3, ShockStage<3, CubicSplineKernel<3>>>;
 
 }  // namespace uwx

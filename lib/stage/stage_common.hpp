@@ -1,7 +1,7 @@
 #pragma once
 // Pieces shared by the stage solvers (BubbleStage, ShockStage): the state checks, the
 // dt-collapse message, load balancing, and the checkpoint state of a stage.
-#include <fmt/format.h>
+#include <fmt/core.h>
 #include <mpi.h>
 
 #include <array>

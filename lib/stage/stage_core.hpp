@@ -33,54 +33,19 @@ template <int D, class Stage>
 class StageCore {
  public:
   /// The state for a checkpoint, with particles() [0, n_owned) (collective: sums the counters).
-  StageState save_state() const {
-    StageState s = collect_stage_state(t_, step_, first_dt_, counters_, comm_);
-    s.next_dt = next_dt_;
-    return s;
-  }
+  StageState save_state() const;
 
   /// Continue from a checkpoint instead of init_particles(): `owned` is this rank's share of the
   /// saved particles (any share, no ghosts), `state` what save_state() gave. Cuts the domain for
   /// the particles of all ranks and sends each particle to its owner (collective). The steps that
   /// follow are bitwise those the saved run would have taken, on any number of ranks.
-  void restore_state(ParticleSet<D> owned, const StageState& state) {
-    restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
-                  comm_);
-    next_dt_ = state.next_dt;
-    eval_t_ = t_;
-  }
+  void restore_state(ParticleSet<D> owned, const StageState& state);
 
   /// One step of time.scheme; returns the dt taken.
-  double step() {
-    migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
-                          timers_, comm_);
-    if (step_ % cfg_.reorder_every == 0) reorder();
-    stage().begin_step();
-    return cfg_.scheme == TimeScheme::position_verlet ? step_position_verlet()
-                                                      : step_predictor_corrector();
-  }
+  double step();
 
   /// Density, pressure and the rates at the current positions (public for tests).
-  void evaluate() {
-    const double t0 = MPI_Wtime();
-    ps_.clear_ghosts();
-    stage().prepare_evaluation();
-    decomp_.halo().exchange(ps_, comm_);  // foreign particles near this rank's box
-    timers_.halo_ghosts += decomp_.halo().ghost_count();
-    const double t1 = MPI_Wtime();
-    walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
-    cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-    stage().density_pass();
-    stage().eos_pass();
-    const double t2 = MPI_Wtime();
-    decomp_.halo().refresh(ps_, comm_);
-    const double t3 = MPI_Wtime();
-    walls_.refresh(ps_, ghost_src_);
-    stage().force_pass();
-    ++counters_.evaluations;
-    timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
-    timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
-  }
+  void evaluate();
 
   ParticleSet<D>& particles() { return ps_; }
   const ParticleSet<D>& particles() const { return ps_; }
@@ -181,11 +146,7 @@ class StageCore {
  private:
   Stage& stage() { return static_cast<Stage&>(*this); }
 
-  void reorder() {
-    ps_.clear_ghosts();
-    cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
-    ps_.permute_owned(cells_.sorted());
-  }
+  void reorder();
 
   void check_dt(double dt) const {
     if (!(dt >= 1e-4 * first_dt_))
@@ -193,66 +154,132 @@ class StageCore {
   }
 
   /// x, v (and rho, and the stage's own fields) from the step's start by frac_dt, then the walls.
-  void advance(double frac_dt) {
-    advance_from_start(ps_, start_, acc_, drho_, cfg_.density == DensityModel::continuity, frac_dt);
-    stage().advance_extra(frac_dt);
-    counters_.wall_putbacks += walls_.enforce(ps_);
-    stage().after_move();
-  }
+  void advance(double frac_dt);
 
-  double step_predictor_corrector() {
-    eval_t_ = t_;
-    evaluate();  // density, pressure and a^n at x^n
-    dt_limits_ = stage().compute_dt();
-    const double dt = dt_limits_.dt();
-    if (step_ == 0) first_dt_ = dt;
-    check_dt(dt);
-    start_.save(ps_);
-    stage().save_step_start();
-    advance(0.5 * dt);  // thesis eq. 2.34
-    eval_t_ = t_ + 0.5 * dt;
-    evaluate();   // at x^{n+1/2}
-    advance(dt);  // thesis eq. 2.35
-    t_ += dt;
-    ++step_;
-    check_particles(ps_, start_.x, domain_, walls_, step_, t_);
-    return dt;
-  }
+  double step_predictor_corrector();
 
-  double step_position_verlet() {
-    // Drift-kick-drift (position Verlet, Hairer, Lubich & Wanner 2003 eq. I.1.17 with the roles
-    // of x and v as there): x* = x^n + dt/2 v^n, v^{n+1} = v^n + dt a(x*, v^n),
-    // x^{n+1} = x* + dt/2 v^{n+1}. One evaluation per step; the summation density follows x*;
-    // the viscous terms see v^n (first order in them only). dt comes from the last evaluation's
-    // c, |a| and the current |u|; the first step evaluates at x^n for it.
-    if (!(next_dt_ > 0)) {
-      eval_t_ = t_;
-      evaluate();
-      next_dt_ = stage().compute_dt().dt();
-    }
-    const double dt = next_dt_;
-    if (step_ == 0) first_dt_ = dt;
-    check_dt(dt);
-    start_.save(ps_);
-    const std::size_t n = ps_.n_owned;
-    for (std::size_t i = 0; i < n; ++i) ps_.x[i] += (0.5 * dt) * ps_.v[i];
-    counters_.wall_putbacks += walls_.enforce(ps_);
-    stage().after_move();
-    eval_t_ = t_ + 0.5 * dt;
-    evaluate();  // at x*
-    for (std::size_t i = 0; i < n; ++i) {
-      ps_.v[i] += dt * acc_[i];
-      ps_.x[i] += (0.5 * dt) * ps_.v[i];
-    }
-    counters_.wall_putbacks += walls_.enforce(ps_);
-    stage().after_move();
-    dt_limits_ = stage().compute_dt();
-    next_dt_ = dt_limits_.dt();
-    t_ += dt;
-    ++step_;
-    check_particles(ps_, start_.x, domain_, walls_, step_, t_);
-    return dt;
-  }
+  double step_position_verlet();
 };
+
+// The skeleton, out of the class so that a stage instantiates it once, in its own .cpp
+// (`extern template` in its header).
+
+template <int D, class Stage>
+StageState StageCore<D, Stage>::save_state() const {
+  StageState s = collect_stage_state(t_, step_, first_dt_, counters_, comm_);
+  s.next_dt = next_dt_;
+  return s;
+}
+
+template <int D, class Stage>
+void StageCore<D, Stage>::restore_state(ParticleSet<D> owned, const StageState& state) {
+  restore_stage(ps_, std::move(owned), state, decomp_, t_, step_, first_dt_, counters_, n_global_,
+                comm_);
+  next_dt_ = state.next_dt;
+  eval_t_ = t_;
+}
+
+template <int D, class Stage>
+double StageCore<D, Stage>::step() {
+  migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
+                        timers_, comm_);
+  if (step_ % cfg_.reorder_every == 0) reorder();
+  stage().begin_step();
+  return cfg_.scheme == TimeScheme::position_verlet ? step_position_verlet()
+                                                    : step_predictor_corrector();
+}
+
+template <int D, class Stage>
+void StageCore<D, Stage>::evaluate() {
+  const double t0 = MPI_Wtime();
+  ps_.clear_ghosts();
+  stage().prepare_evaluation();
+  decomp_.halo().exchange(ps_, comm_);  // foreign particles near this rank's box
+  timers_.halo_ghosts += decomp_.halo().ghost_count();
+  const double t1 = MPI_Wtime();
+  walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
+  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
+  stage().density_pass();
+  stage().eos_pass();
+  const double t2 = MPI_Wtime();
+  decomp_.halo().refresh(ps_, comm_);
+  const double t3 = MPI_Wtime();
+  walls_.refresh(ps_, ghost_src_);
+  stage().force_pass();
+  ++counters_.evaluations;
+  timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
+  timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
+}
+
+template <int D, class Stage>
+void StageCore<D, Stage>::reorder() {
+  ps_.clear_ghosts();
+  cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
+  ps_.permute_owned(cells_.sorted());
+}
+
+template <int D, class Stage>
+void StageCore<D, Stage>::advance(double frac_dt) {
+  advance_from_start(ps_, start_, acc_, drho_, cfg_.density == DensityModel::continuity, frac_dt);
+  stage().advance_extra(frac_dt);
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  stage().after_move();
+}
+
+template <int D, class Stage>
+double StageCore<D, Stage>::step_predictor_corrector() {
+  eval_t_ = t_;
+  evaluate();  // density, pressure and a^n at x^n
+  dt_limits_ = stage().compute_dt();
+  const double dt = dt_limits_.dt();
+  if (step_ == 0) first_dt_ = dt;
+  check_dt(dt);
+  start_.save(ps_);
+  stage().save_step_start();
+  advance(0.5 * dt);  // thesis eq. 2.34
+  eval_t_ = t_ + 0.5 * dt;
+  evaluate();   // at x^{n+1/2}
+  advance(dt);  // thesis eq. 2.35
+  t_ += dt;
+  ++step_;
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
+  return dt;
+}
+
+template <int D, class Stage>
+double StageCore<D, Stage>::step_position_verlet() {
+  // Drift-kick-drift (position Verlet, Hairer, Lubich & Wanner 2003 eq. I.1.17 with the roles
+  // of x and v as there): x* = x^n + dt/2 v^n, v^{n+1} = v^n + dt a(x*, v^n),
+  // x^{n+1} = x* + dt/2 v^{n+1}. One evaluation per step; the summation density follows x*;
+  // the viscous terms see v^n (first order in them only). dt comes from the last evaluation's
+  // c, |a| and the current |u|; the first step evaluates at x^n for it.
+  if (!(next_dt_ > 0)) {
+    eval_t_ = t_;
+    evaluate();
+    next_dt_ = stage().compute_dt().dt();
+  }
+  const double dt = next_dt_;
+  if (step_ == 0) first_dt_ = dt;
+  check_dt(dt);
+  start_.save(ps_);
+  const std::size_t n = ps_.n_owned;
+  for (std::size_t i = 0; i < n; ++i) ps_.x[i] += (0.5 * dt) * ps_.v[i];
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  stage().after_move();
+  eval_t_ = t_ + 0.5 * dt;
+  evaluate();  // at x*
+  for (std::size_t i = 0; i < n; ++i) {
+    ps_.v[i] += dt * acc_[i];
+    ps_.x[i] += (0.5 * dt) * ps_.v[i];
+  }
+  counters_.wall_putbacks += walls_.enforce(ps_);
+  stage().after_move();
+  dt_limits_ = stage().compute_dt();
+  next_dt_ = dt_limits_.dt();
+  t_ += dt;
+  ++step_;
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
+  return dt;
+}
 
 }  // namespace uwx

@@ -4,7 +4,7 @@
 // bubble.csv (the bubble's volume, centroid, shape and gas pressure; with time.stop_at:
 // rebound it ends the run) and transition.csv (the shock stage's hand-over watch; it ends the
 // run when the transition fires and writes transition.json).
-#include <fmt/format.h>
+#include <fmt/core.h>
 #include <mpi.h>
 
 #include <cmath>

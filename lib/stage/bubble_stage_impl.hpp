@@ -1,5 +1,6 @@
-#include "stage/bubble_stage.hpp"
-
+#pragma once
+// The definitions of BubbleStage (stage/bubble_stage.hpp), included by bubble_stage_<D>d.cpp, which
+// instantiate them for one dimension each (they compile in parallel).
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -15,6 +16,7 @@
 #include "phys/momentum.hpp"
 #include "phys/surface_tension.hpp"
 #include "phys/viscosity.hpp"
+#include "stage/bubble_stage.hpp"
 
 namespace uwx {
 
@@ -397,15 +399,5 @@ ExtraFields BubbleStage<D, Kernel>::output_fields() const {
   f.emplace_back("gas_fraction", std::move(frac));
   return f;
 }
-
-template class BubbleStage<1, GaussianKernel<1>>;
-template class BubbleStage<1, WendlandC2Kernel<1>>;
-template class BubbleStage<1, CubicSplineKernel<1>>;
-template class BubbleStage<2, GaussianKernel<2>>;
-template class BubbleStage<2, WendlandC2Kernel<2>>;
-template class BubbleStage<2, CubicSplineKernel<2>>;
-template class BubbleStage<3, GaussianKernel<3>>;
-template class BubbleStage<3, WendlandC2Kernel<3>>;
-template class BubbleStage<3, CubicSplineKernel<3>>;
 
 }  // namespace uwx

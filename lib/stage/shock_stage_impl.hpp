@@ -1,5 +1,6 @@
-#include "stage/shock_stage.hpp"
-
+#pragma once
+// The definitions of ShockStage (stage/shock_stage.hpp), included by shock_stage_<D>d.cpp, which
+// instantiate them for one dimension each (they compile in parallel).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,17 +13,14 @@
 #include "phys/energy.hpp"
 #include "phys/momentum.hpp"
 #include "phys/viscosity.hpp"
+#include "stage/shock_stage.hpp"
 
 namespace uwx {
 
-namespace {
-
 /// The JWL parameters of an explosive material, or null.
-const JwlEos* explosive(const Eos& eos) {
+inline const JwlEos* explosive_eos(const Eos& eos) {
   return std::get_if<JwlEos>(&eos);
 }
-
-}  // namespace
 
 template <int D, class Kernel>
 ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
@@ -33,7 +31,7 @@ ShockStage<D, Kernel>::ShockStage(const CaseConfig& cfg, MPI_Comm comm)
       geometry_(D == 1 ? cfg.geometry : Geometry::planar) {
   for (const auto& m : cfg.materials) {
     eos_.push_back(m.eos_model());
-    const JwlEos* j = explosive(eos_.back());
+    const JwlEos* j = explosive_eos(eos_.back());
     rho_cj_.push_back(j ? j->cj_density() : 0.0);
   }
 }
@@ -46,7 +44,7 @@ void ShockStage<D, Kernel>::init_particles() {
   for_each_case_site<D>(cfg_, [&](const Vec<D>& x, int mat) {
     const Eos& eos = eos_[mat];
     const double rho0 = reference_density(eos);
-    const bool expl = explosive(eos) != nullptr;
+    const bool expl = explosive_eos(eos) != nullptr;
     const std::size_t i = ps_.size();
     ps_.resize(i + 1);
     ps_.x[i] = x;
@@ -76,7 +74,7 @@ void ShockStage<D, Kernel>::burn() {
   const bool all = cfg_.detonation == DetonationMode::instantaneous;
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
     if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) continue;
-    const JwlEos* j = explosive(eos_[ps_.mat[i]]);
+    const JwlEos* j = explosive_eos(eos_[ps_.mat[i]]);
     if (!j) continue;
     const bool reached = (ps_.x[i] - det_point_).norm() <= j->D * t_;
     const bool compressed = cfg_.compression_burn && ps_.rho[i] > j->rho0;
@@ -159,7 +157,7 @@ void ShockStage<D, Kernel>::eos_pass() {
       continue;
     }
     const EosState s = evaluate_eos(eos, ps_.rho[i], ps_.e[i]);
-    const JwlEos* j = explosive(eos);
+    const JwlEos* j = explosive_eos(eos);
     ps_.p[i] = j ? burn_fraction(i, *j) * s.p : s.p;
     ps_.c[i] = s.c;
   }
@@ -282,7 +280,7 @@ DtLimits ShockStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
   double c_max = 0;
   for (const auto& m : cfg.materials) {
     const Eos eos = m.eos_model();
-    const JwlEos* j = explosive(eos);
+    const JwlEos* j = explosive_eos(eos);
     const double e = j ? j->e0 : 0.0;
     c_max = std::max(c_max, evaluate_eos(eos, m.density, e).c);
   }
@@ -328,7 +326,7 @@ EnergyBudget ShockStage<D, Kernel>::energy() const {
     const double m = ps_.m[i] * shell_measure(geometry_, ps_.x[i][0]);  // the shell's mass
     local[0] += 0.5 * m * ps_.v[i].squaredNorm();
     local[1] += m * ps_.e[i];
-    if (const JwlEos* j = explosive(eos_[ps_.mat[i]])) {
+    if (const JwlEos* j = explosive_eos(eos_[ps_.mat[i]])) {
       local[3] += m * j->e0;
       if (ps_.phase[i] != static_cast<std::uint8_t>(Phase::explosive)) local[2] += m * j->e0;
     }
@@ -337,15 +335,5 @@ EnergyBudget ShockStage<D, Kernel>::energy() const {
   MPI_Allreduce(local, g, 4, MPI_DOUBLE, MPI_SUM, comm_);
   return EnergyBudget{g[0], g[1], g[2], g[3]};
 }
-
-template class ShockStage<1, GaussianKernel<1>>;
-template class ShockStage<1, WendlandC2Kernel<1>>;
-template class ShockStage<1, CubicSplineKernel<1>>;
-template class ShockStage<2, GaussianKernel<2>>;
-template class ShockStage<2, WendlandC2Kernel<2>>;
-template class ShockStage<2, CubicSplineKernel<2>>;
-template class ShockStage<3, GaussianKernel<3>>;
-template class ShockStage<3, WendlandC2Kernel<3>>;
-template class ShockStage<3, CubicSplineKernel<3>>;
 
 }  // namespace uwx
