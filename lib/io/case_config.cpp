@@ -733,7 +733,7 @@ std::vector<std::string> fill_warnings(const CaseConfig& c) {
     return f.shape == FillShape::block && f.initial_pressure == InitialPressure::hydrostatic &&
            m.phase == MaterialPhase::liquid && m.eos == EosType::tait;
   };
-  // The block's initial pressure at x (bubble_stage.cpp's lattice fill).
+  // The block's initial pressure at x (bubble_stage_impl.hpp's lattice fill).
   const auto pressure = [&](const FillConfig& f, const std::array<double, 3>& x) {
     double p = c.materials[f.material_index].background_pressure;
     for (int d = 0; d < D; ++d) {

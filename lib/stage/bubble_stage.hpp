@@ -101,7 +101,7 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   std::uint64_t cavitating_ = 0;  ///< owned particles cut off at the last evaluation
 };
 
-// The skeleton of each solver is instantiated once, in bubble_stage.cpp.
+// The skeleton of each solver is instantiated once, in bubble_stage_<D>d.cpp.
 extern template class StageCore<1, BubbleStage<1, GaussianKernel<1>>>;
 extern template class StageCore<1, BubbleStage<1, WendlandC2Kernel<1>>>;
 extern template class StageCore<1, BubbleStage<1, CubicSplineKernel<1>>>;

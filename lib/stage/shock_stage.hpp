@@ -126,7 +126,7 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   std::vector<double> e_start_, m_start_;
 };
 
-// The skeleton of each solver is instantiated once, in shock_stage.cpp.
+// The skeleton of each solver is instantiated once, in shock_stage_<D>d.cpp.
 extern template class StageCore<1, ShockStage<1, GaussianKernel<1>>>;
 extern template class StageCore<1, ShockStage<1, WendlandC2Kernel<1>>>;
 extern template class StageCore<1, ShockStage<1, CubicSplineKernel<1>>>;

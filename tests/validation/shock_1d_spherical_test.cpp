@@ -10,7 +10,7 @@
 //    impulse to 5 theta within 6 % of Cole's 5.76 kPa s W^(1/3) (W^(1/3)/R)^0.89 (-2.8 % here,
 //    -1.4 % at 0.125 mm).
 //  - Energy: the shells' kinetic + internal + unreleased chemical energy is conserved to 1e-3 of
-//    the charge's chemical energy (the conservative curved form of shock_stage.cpp).
+//    the charge's chemical energy (the conservative curved form of shock_stage_impl.hpp).
 //  - The transition criterion of the thesis (§2.6, the K1 law to 0.5 %) fires on CASE 1 once the
 //    charge has burnt, with P0 on the K1 law by construction and P at Rmax from (2.43).
 #include <gtest/gtest.h>
