@@ -155,7 +155,7 @@ TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
       c.cfg.spacing, static_cast<unsigned long long>(c.particles), c.steps, c.wall, c.t_min,
       ref.t_min, 100 * err, c.r_min, ref.r_min, c.v_max, c.cfg.materials[0].sound_speed);
   EXPECT_LT(std::abs(err), 0.10);
-  EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);  // a minimum, not the end of the run
+  EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);     // a minimum, not the end of the run
   EXPECT_NEAR(c.t_min, 0.04678, 0.002 * 0.04678);  // regression: the measured t_min, 0.2 %
 }
 
