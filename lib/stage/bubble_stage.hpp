@@ -77,15 +77,15 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   template <class SetState>
   void add_rayleigh_pressure(const FillConfig& f, const std::vector<std::size_t>& block,
                              const std::vector<Vec<D>>& tops, const SetState& set_state);
-  // The stage's hooks (stage/stage_core.hpp).
-  void density_pass();
+  // The stage's hooks (stage/stage_core.hpp); the pair passes are flattened (for_each_owned).
+  [[gnu::flatten]] void density_pass();
   void eos_pass();  ///< p and c of the owned particles from their density, with the cut-off
   void force_pass();
   DtLimits compute_dt() const;
 
   template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
-  void force_pass_impl();
-  void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
+  [[gnu::flatten]] void force_pass_impl();
+  [[gnu::flatten]] void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
 
   double h_, eps2h2_;
   Kernel kernel_;

@@ -96,10 +96,10 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   using Core::start_;
   using Core::t_;
 
-  // The stage's hooks (stage/stage_core.hpp).
+  // The stage's hooks (stage/stage_core.hpp); the pair passes are flattened (for_each_owned).
   void begin_step() { burn(); }
   void prepare_evaluation();  ///< h from rho; the support, cells, mirrors and halo follow it
-  void density_pass();
+  [[gnu::flatten]] void density_pass();
   void eos_pass();
   void force_pass();
   DtLimits compute_dt() const;
@@ -112,7 +112,7 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   void burn();
   double burn_fraction(std::size_t i, const JwlEos& j) const;
   template <bool Continuity, bool Viscous, bool Curved>
-  void force_pass_impl();
+  [[gnu::flatten]] void force_pass_impl();
 
   double kappa_;  ///< h = kappa (m/rho)^(1/D)
   double h_max_ = 0.0;

@@ -79,7 +79,9 @@ class StageCore {
   void after_move() {}
 
   /// f(i) for the owned particles i in the cell list's order; f returns the neighbours it
-  /// visited, which the counters sum.
+  /// visited, which the counters sum. A pass that calls it is declared [[gnu::flatten]], so that
+  /// the loop, f and f's pair loop are compiled as one loop body, as a hand-written loop is: GCC 12
+  /// otherwise calls f per particle, and the 3D dam break's force pass runs 7 % slower.
   template <class F>
   void for_each_owned(F&& f) {
     const std::size_t n = ps_.n_owned;
