@@ -1,7 +1,7 @@
 // uwx: run an underwater-explosion (or any SPH) case from a YAML file.
 //   uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check] [--overwrite]
 //       [--quiet]
-//   uwx --help | --version
+//   uwx --help | --version | --keys
 // Exit codes: 0 done (or stopped by SIGTERM/SIGUSR1 after a checkpoint), 1 run-time failure,
 // 2 bad input (nothing written), 3 bad state (NaN, escaped particle; output up to the last good
 // step stays valid).
@@ -24,6 +24,7 @@
 #include "cli.hpp"
 #include "core/version.hpp"
 #include "io/case_config.hpp"
+#include "io/case_schema.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "io/log.hpp"
@@ -77,8 +78,16 @@ Args parse_args(int argc, char** argv) {
   app.add_flag("--check", a.check, "validate the case, print the resolved set-up, write nothing");
   app.add_flag("--overwrite", a.overwrite, "replace the output of an earlier run in DIR");
   app.add_flag("--quiet", a.quiet, "no progress lines");
+  bool keys = false;
+  app.add_flag("--keys", keys,
+               "print every key of a case file (type, unit, default, allowed values, meaning) "
+               "as the Markdown tables of docs/input.md, and exit");
   if (const std::optional<std::string> text = cl.parse(argc, argv)) {
     a.print_and_exit = *text;
+    return a;
+  }
+  if (keys) {
+    a.print_and_exit = schema_tables();
     return a;
   }
   if (case_files.empty()) throw cl.usage_error("no case file given");
@@ -121,14 +130,21 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
     else
       log_line(comm, fmt::format("  fill (line {}): {}, {} particles", f.line, f.material, n));
   }
-  if (c.charge.enabled)
+  if (c.charge.enabled) {
+    const TransitionConfig& t = c.charge.transition;
     log_line(comm, fmt::format("  charge (line {}): {:g} kg of TNT at {:g} m depth: an explosion "
                                "run, first the charge's shock stage (1D spherical, radius {:g} m) "
                                "until the transition, then this bubble stage with a {} bubble of "
                                "the sized Rmax centred at ({:g}, {:g}, {:g}) m",
-                               c.charge.line, c.charge.mass, c.charge.transition.depth,
-                               charge_radius(c.charge.mass), c.charge.gas, c.charge.centre[0],
-                               c.charge.centre[1], c.charge.centre[2]));
+                               c.charge.line, c.charge.mass, t.depth, charge_radius(c.charge.mass),
+                               c.charge.gas, c.charge.centre[0], c.charge.centre[1],
+                               c.charge.centre[2]));
+    log_line(comm, fmt::format("  the charge's water (the liquid block that holds it): rho = {:g} "
+                               "kg/m^3, P_atm = {:g} Pa at its top, g = {:g} m/s^2: P_ref = {:g} "
+                               "Pa at the charge",
+                               t.water_density, t.atmospheric_pressure, t.gravity,
+                               t.atmospheric_pressure + t.water_density * t.gravity * t.depth));
+  }
   log_line(comm,
            fmt::format("  particles: {}, spacing {:g} m, kernel {}, h = {:g} m (h/dx = {:g}), "
                        "support {:g} m",
@@ -215,25 +231,14 @@ void prepare_output(const fs::path& dir, bool overwrite, bool restart,
 CheckpointMeta check_restart(const std::string& file, const CaseConfig& cfg, YamlReader& reader,
                              MPI_Comm comm) {
   const CheckpointMeta meta = read_checkpoint_meta(file, comm);
-  // An explosion run (charge:) checkpoints its bubble stage as the case itself, its shock stage
-  // (1D) as the shock case it generates (stage/charge_cases.hpp).
-  if (cfg.charge.enabled && meta.dimension == 1 && cfg.dimension != 1) {
-    YamlReader shock = YamlReader::from_string(shock_case_yaml(cfg), cfg.name + "_shock.yaml");
-    (void)read_case(shock);  // fills the defaults in, as for the case itself
-    const std::string diff = restart_difference(meta.config_yaml, shock.root());
-    if (!diff.empty())
-      throw ConfigError("--restart " + file +
-                        ": the shock stage differs from the checkpoint's at " + diff +
-                        "; a restart may change only time.end, time.max_steps, output.* "
-                        "and checkpoint.*");
-    return meta;
-  }
+  // An explosion run (charge:) checkpoints both its stages with the case itself (the shock
+  // stage's case is made from it, stage/charge_cases.hpp).
   const std::string diff = restart_difference(meta.config_yaml, reader.root());
   if (!diff.empty())
     throw ConfigError("--restart " + file + ": the case differs from the checkpoint's at " + diff +
                       "; a restart may change only time.end, time.max_steps, output.* and "
                       "checkpoint.*");
-  if (meta.dimension != cfg.dimension)
+  if (meta.dimension != cfg.dimension && !(cfg.charge.enabled && meta.dimension == 1))
     throw ConfigError("--restart " + file + ": the checkpoint holds a " +
                       std::to_string(meta.dimension) + "D state");
   return meta;

@@ -1,5 +1,5 @@
 # The whole explosion for 35 g of TNT at 3.5 m depth (thesis Fig. 3.23, §3.5): inputs/tnt55g.yaml
-# with another charge; the shock stage goes to <out>/tnt35g_shock.yaml, the transition sizes
+# with another charge; the shock stage writes <out>/tnt35g_shock.xmf, the transition sizes
 # the bubble, the bubble stage runs in one quarter of the thesis's 3.0 x 7.0 x 3.0 m tank, as
 # there, to the end of the first rebound (docs/validation.md "Bubble pulsation").
 case: tnt35g
@@ -42,8 +42,7 @@ physics:
   interface_sharpness: 0.0
 charge:
   mass: 0.035               # kg of TNT
-  depth: 3.5                # m below the free surface (y = 7)
-  centre: [1.5, 3.5, 1.5]
+  centre: [1.5, 3.5, 1.5]  # 3.5 m below the water's top (y = 7): the depth
   gas: gas
 time:
   end: 0.2                  # s of bubble time; the run stops at the end of the first rebound

@@ -1,6 +1,6 @@
 # The whole explosion (thesis §3.5, Table 3.4; docs/validation.md "Bubble pulsation"):
 # 55 g of TNT at 3.5 m depth. uwx first runs the charge's shock stage in 1D spherical symmetry
-# (written to <out>/tnt55g_shock.yaml) until the transition criterion fires (thesis §2.6),
+# (fields in <out>/tnt55g_shock.xmf) until the transition criterion fires (thesis §2.6),
 # sizes the bubble (Keller-Miksis from the transition state, within 1.3 % of the empirical Rmax;
 # docs/theory.md "Transition"), then runs this bubble stage: the bubble of radius Rmax at rest
 # at (1.5, 3.5, 1.5), its gas at the absolute P(Rmax) (thesis eq. 2.43), the water at rest in
@@ -69,8 +69,7 @@ physics:
   interface_sharpness: 0.0
 charge:
   mass: 0.055               # kg of TNT
-  depth: 3.5                # m below the free surface (y = 7)
-  centre: [1.5, 3.5, 1.5]
+  centre: [1.5, 3.5, 1.5]  # 3.5 m below the water's top (y = 7): the depth
   gas: gas
 time:
   end: 0.2                  # s of bubble time; the run stops at the end of the first rebound

@@ -44,8 +44,7 @@ physics:
   interface_sharpness: 0.0
 charge:
   mass: 0.055               # kg of TNT
-  depth: 3.5                # m below the free surface (y = 7)
-  centre: [1.5, 3.5]
+  centre: [1.5, 3.5]       # 3.5 m below the water's top (y = 7): the depth
   gas: gas
 time:
   end: 0.4                  # s of bubble time; the run stops at the end of the first rebound

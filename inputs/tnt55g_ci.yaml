@@ -52,8 +52,7 @@ physics:
   interface_sharpness: 0.0
 charge:
   mass: 0.055               # kg of TNT
-  depth: 3.5                # m below the free surface (y = 7)
-  centre: [0.0, 3.4375, 0.0]
+  centre: [0.0, 3.4375, 0.0]  # 3.5 m below the water's top (y = 6.9375): the depth
   gas: gas
 time:
   end: 0.08

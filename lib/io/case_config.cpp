@@ -7,52 +7,41 @@
 #include <sstream>
 
 #include "eos/cavitation.hpp"
+#include "io/case_schema.hpp"
+#include "io/case_words.hpp"
+#include "io/explosion_config.hpp"
+#include "io/schema_reads.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace uwx {
 
 namespace {
 
-const char* kAxes[3] = {"x", "y", "z"};
-
-std::string fmt_g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+using namespace schema;
 
 WallType parse_wall(const std::string& s) {
   return s == "none" ? WallType::none : s == "no_slip" ? WallType::no_slip : WallType::free_slip;
 }
 
-KernelType parse_kernel(const std::string& s) {
-  return s == "wendland_c2"    ? KernelType::wendland_c2
-         : s == "cubic_spline" ? KernelType::cubic_spline
-                               : KernelType::gaussian;
-}
-
 void read_domain(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node dom = r.get_map(root, "", "domain");
   const int D = c.dimension;
-  c.lo = r.get_vector(dom, "domain", "lo", D, any_number("m"));
-  c.hi = r.get_vector(dom, "domain", "hi", D, any_number("m"));
+  c.lo = vector(r, dom, "domain", "lo", D);
+  c.hi = vector(r, dom, "domain", "hi", D);
   for (int d = 0; d < D; ++d)
     if (!(c.hi[d] > c.lo[d]))
       r.fail(static_cast<const YAML::Node&>(dom)["hi"], "domain.hi",
-             std::string("must exceed domain.lo along ") + kAxes[d]);
+             std::string("must exceed domain.lo along ") + axis_name(d));
   YAML::Node walls = r.get_map(dom, "domain", "walls", true);
-  const std::vector<std::string> kinds{"free_slip", "no_slip", "none"};
   for (int d = 0; d < D; ++d)
     for (int s = 0; s < 2; ++s) {
-      const std::string face = std::string(kAxes[d]) + (s == 0 ? "_lo" : "_hi");
-      c.walls[2 * d + s] =
-          parse_wall(r.get_choice(walls, "domain.walls", face, kinds, "free_slip"));
+      const std::string face = std::string(axis_name(d)) + (s == 0 ? "_lo" : "_hi");
+      c.walls[2 * d + s] = parse_wall(choice(r, walls, "domain.walls", face));
     }
   // Written to the resolved case only when given, so that a planar case's config.resolved.yaml
   // does not list it.
   if (!r.has(dom, "geometry")) return;
-  const std::string g =
-      r.get_choice(dom, "domain", "geometry", {"planar", "cylindrical", "spherical"});
+  const std::string g = choice(r, dom, "domain", "geometry");
   c.geometry = g == "spherical"     ? Geometry::spherical
                : g == "cylindrical" ? Geometry::cylindrical
                                     : Geometry::planar;
@@ -69,17 +58,16 @@ void read_domain(YamlReader& r, YAML::Node& root, CaseConfig& c) {
 
 void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node p = r.get_map(root, "", "particles");
-  c.spacing = r.get_number(p, "particles", "spacing", positive("m"));
-  c.kernel = parse_kernel(r.get_choice(p, "particles", "kernel",
-                                       {"gaussian", "wendland_c2", "cubic_spline"}, "gaussian"));
-  c.h_over_spacing = r.get_number(p, "particles", "h_over_spacing", between(0.5, 3.0, ""), 1.2);
+  c.spacing = number(r, p, "particles", "spacing");
+  c.kernel = parse_kernel(choice(r, p, "particles", "kernel"));
+  c.h_over_spacing = number(r, p, "particles", "h_over_spacing");
   // Written to the resolved case only when given, so that the config.resolved.yaml of a case
   // that does not set it does not list it.
   if (r.has(p, "h_floor")) {
     if (c.stage != StageKind::shock)
       r.fail(static_cast<const YAML::Node&>(p)["h_floor"], "particles.h_floor",
              "applies to the shock stage's variable smoothing length only (stage: shock)");
-    c.h_floor = r.get_number(p, "particles", "h_floor", between(0.0, 1.0, ""));
+    c.h_floor = number(r, p, "particles", "h_floor");
   }
   // Guard against a spacing that would make an absurd particle count (likely a unit slip).
   double cells = 1;
@@ -101,11 +89,12 @@ void read_cavitation(YamlReader& r, YAML::Node& m, const std::string& path, cons
   if (given && c.stage == StageKind::shock)
     r.fail(cm[key], path + "." + key,
            "applies to the bubble stage's liquids (the shock stage's water is Mie-Grueneisen)");
+  const KeySpec& s = spec(path, key, KeyType::number_or_off);
   if (given && cm[key].IsScalar() && cm[key].Scalar() == "off") {
     r.get_choice(m, path, key, {"off"});
     return;
   }
-  mc.cavitation_pressure = r.get_number(m, path, key, any_number("Pa"), kWaterVapourPressure20C);
+  mc.cavitation_pressure = r.get_number(m, path, key, range(s), s.dflt);
   // The explosion default is checked after the charge: section (check_cavitation_default).
   if (given && !(mc.cavitation_pressure < mc.background_pressure))
     r.fail(cm[key], path + "." + key,
@@ -137,19 +126,15 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     YAML::Node m = r.get_map(mats, "materials", name);
     MaterialConfig mc;
     mc.name = name;
-    mc.phase = r.get_choice(m, path, "phase", {"liquid", "gas"}, "liquid") == "gas"
-                   ? MaterialPhase::gas
-                   : MaterialPhase::liquid;
+    mc.phase = choice(r, m, path, "phase") == "gas" ? MaterialPhase::gas : MaterialPhase::liquid;
     const bool gas = mc.phase == MaterialPhase::gas;
-    mc.density = r.get_number(m, path, "density", positive("kg/m^3"));
-    const std::string eos = r.get_choice(
-        m, path, "eos", {"tait", "polytropic", "jwl", "mie_gruneisen", "polynomial"}, "tait");
+    mc.density = number(r, m, path, "density");
+    const std::string eos = choice(r, m, path, "eos");
     if (eos != "tait" && eos != "polytropic" && c.stage != StageKind::shock)
       r.fail(static_cast<const YAML::Node&>(m)["eos"], path + ".eos",
              "eos: " + eos + " is a shock-stage equation of state (set stage: shock)");
     if (eos == "tait") {
-      mc.gamma = r.get_number(m, path, "gamma", {1.0, 20.0, false, false, "a number in range", ""},
-                              gas ? 1.4 : 7.0);
+      mc.gamma = number_alt(r, m, path, "gamma", gas);
       // The Tait stiffness: sound_speed c0, or reference_pressure P0 = c0^2 rho0/gamma (2.41) --
       // a gas given the liquid's P0 has the liquid's pressure scale.
       const bool has_c = r.has(m, "sound_speed"), has_p0 = r.has(m, "reference_pressure");
@@ -157,54 +142,53 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
         r.fail(static_cast<const YAML::Node&>(m)["reference_pressure"],
                path + ".reference_pressure", "give sound_speed or reference_pressure, not both");
       if (has_p0) {
-        const double p0 = r.get_number(m, path, "reference_pressure", positive("Pa"));
+        const double p0 = number(r, m, path, "reference_pressure");
         mc.sound_speed = std::sqrt(mc.gamma * p0 / mc.density);
       } else {
-        mc.sound_speed = r.get_number(m, path, "sound_speed", positive("m/s"));
+        mc.sound_speed = number(r, m, path, "sound_speed");
       }
-      mc.background_pressure = r.get_number(m, path, "background_pressure", any_number("Pa"), 0.0);
-      mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+      mc.background_pressure = number(r, m, path, "background_pressure");
+      mc.dynamic_viscosity = number(r, m, path, "dynamic_viscosity");
       if (!gas) read_cavitation(r, m, path, c, explosion, mc);
     } else if (eos == "polytropic") {  // p = pressure (rho/rho0)^exponent (thesis eq. 2.43)
       mc.eos = EosType::polytropic;
       PolytropicGasEos& g = mc.polytropic;
       g.rho0 = mc.density;
-      g.p_ref = r.get_number(m, path, "pressure", positive("Pa"));
-      g.kappa = r.get_number(m, path, "exponent",
-                             {0.0, 20.0, true, false, "a number in (0, 20]", ""}, g.kappa);
+      g.p_ref = number(r, m, path, "pressure");
+      g.kappa = number(r, m, path, "exponent");
       mc.gamma = g.kappa;
       mc.sound_speed = g.sound_speed(g.rho0);
-      mc.dynamic_viscosity = r.get_number(m, path, "dynamic_viscosity", non_negative("Pa s"), 0.0);
+      mc.dynamic_viscosity = number(r, m, path, "dynamic_viscosity");
     } else if (eos == "jwl") {  // defaults: TNT (docs/input.md)
       mc.eos = EosType::jwl;
       JwlEos& j = mc.jwl;
       j.rho0 = mc.density;
-      j.A = r.get_number(m, path, "A", positive("Pa"), j.A);
-      j.B = r.get_number(m, path, "B", any_number("Pa"), j.B);
-      j.R1 = r.get_number(m, path, "R1", positive(""), j.R1);
-      j.R2 = r.get_number(m, path, "R2", positive(""), j.R2);
-      j.omega = r.get_number(m, path, "omega", positive(""), j.omega);
-      j.e0 = r.get_number(m, path, "e0", non_negative("J/kg"), j.e0);
-      j.D = r.get_number(m, path, "detonation_velocity", positive("m/s"), j.D);
+      j.A = number(r, m, path, "A");
+      j.B = number(r, m, path, "B");
+      j.R1 = number(r, m, path, "R1");
+      j.R2 = number(r, m, path, "R2");
+      j.omega = number(r, m, path, "omega");
+      j.e0 = number(r, m, path, "e0");
+      j.D = number(r, m, path, "detonation_velocity");
     } else if (eos == "mie_gruneisen") {  // defaults: AWG water (docs/input.md)
       mc.eos = EosType::mie_gruneisen;
       MieGruneisenEos& g = mc.mie_gruneisen;
       g.rho0 = mc.density;
-      g.C = r.get_number(m, path, "C", positive("m/s"), g.C);
-      g.S1 = r.get_number(m, path, "S1", any_number(""), g.S1);
-      g.S2 = r.get_number(m, path, "S2", any_number(""), g.S2);
-      g.S3 = r.get_number(m, path, "S3", any_number(""), g.S3);
-      g.gamma0 = r.get_number(m, path, "gamma0", non_negative(""), g.gamma0);
-      g.a = r.get_number(m, path, "a", non_negative(""), g.a);
+      g.C = number(r, m, path, "C");
+      g.S1 = number(r, m, path, "S1");
+      g.S2 = number(r, m, path, "S2");
+      g.S3 = number(r, m, path, "S3");
+      g.gamma0 = number(r, m, path, "gamma0");
+      g.a = number(r, m, path, "a");
     } else {
       mc.eos = EosType::polynomial;
       PolynomialWaterEos& q = mc.polynomial;
       q.rho0 = mc.density;
-      q.A1 = r.get_number(m, path, "A1", positive("Pa"), q.A1);
-      q.A2 = r.get_number(m, path, "A2", any_number("Pa"), q.A2);
-      q.A3 = r.get_number(m, path, "A3", any_number("Pa"), q.A3);
-      q.B0 = r.get_number(m, path, "B0", non_negative(""), q.B0);
-      q.B1 = r.get_number(m, path, "B1", any_number(""), q.B1);
+      q.A1 = number(r, m, path, "A1");
+      q.A2 = number(r, m, path, "A2");
+      q.A3 = number(r, m, path, "A3");
+      q.B0 = number(r, m, path, "B0");
+      q.B1 = number(r, m, path, "B1");
     }
     c.materials.push_back(mc);
   }
@@ -224,8 +208,8 @@ void read_round_fill(YamlReader& r, YAML::Node& f, const std::string& path,
                          : "block") +
                ")");
   fc.shape = shape == "circle" ? FillShape::circle : FillShape::sphere;
-  fc.centre = r.get_vector(f, path, "centre", D, any_number("m"));
-  fc.radius = r.get_number(f, path, "radius", positive("m"));
+  fc.centre = vector(r, f, path, "centre", D);
+  fc.radius = number(r, f, path, "radius");
   bool inside_block = false;
   for (const FillConfig& b : c.fill) {
     if (b.shape != FillShape::block) continue;
@@ -240,12 +224,10 @@ void read_round_fill(YamlReader& r, YAML::Node& f, const std::string& path,
   if (r.has(f, "initial_pressure"))
     r.fail(static_cast<const YAML::Node&>(f)["initial_pressure"], path + ".initial_pressure",
            "not for a " + shape + ": it takes the pressure of the block around its centre");
-  fc.inner_pressure = r.get_choice(f, path, "inner_pressure", {"equilibrium", "absolute"},
-                                   "equilibrium") == "absolute"
+  fc.inner_pressure = choice(r, f, path, "inner_pressure") == "absolute"
                           ? InnerPressure::absolute
                           : InnerPressure::equilibrium;
-  fc.rayleigh_pressure =
-      r.get_choice(f, path, "liquid_pressure", {"uniform", "rayleigh"}, "uniform") == "rayleigh";
+  fc.rayleigh_pressure = choice(r, f, path, "liquid_pressure") == "rayleigh";
   if (fc.rayleigh_pressure && D != 3)
     r.fail(static_cast<const YAML::Node&>(f)["liquid_pressure"], path + ".liquid_pressure",
            "rayleigh is the field of a sphere (dimension 3)");
@@ -262,7 +244,7 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     r.expect_map(f, path);
     FillConfig fc;
     fc.line = f.Mark().line + 1;
-    fc.material = r.get_string(f, path, "material");
+    fc.material = name(r, f, path, "material");
     bool found = false;
     for (std::size_t m = 0; m < c.materials.size(); ++m)
       if (c.materials[m].name == fc.material) {
@@ -272,27 +254,26 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     if (!found)
       r.fail(static_cast<const YAML::Node&>(f)["material"], path + ".material",
              "no material named \"" + fc.material + "\" under materials");
-    const std::string shape =
-        r.get_choice(f, path, "shape", {"block", "circle", "sphere"}, "block");
+    const std::string shape = choice(r, f, path, "shape");
     if (shape != "block") {
       read_round_fill(r, f, path, shape, c, fc);
       continue;
     }
-    fc.lo = r.get_vector(f, path, "lo", D, any_number("m"));
-    fc.hi = r.get_vector(f, path, "hi", D, any_number("m"));
+    fc.lo = vector(r, f, path, "lo", D);
+    fc.hi = vector(r, f, path, "hi", D);
     for (int d = 0; d < D; ++d) {
       if (!(fc.hi[d] > fc.lo[d]))
         r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
-               std::string("must exceed ") + path + ".lo along " + kAxes[d]);
+               std::string("must exceed ") + path + ".lo along " + axis_name(d));
       if (fc.lo[d] < c.lo[d] || fc.hi[d] > c.hi[d])
         r.fail(static_cast<const YAML::Node&>(f)[fc.lo[d] < c.lo[d] ? "lo" : "hi"],
                path + (fc.lo[d] < c.lo[d] ? ".lo" : ".hi"),
-               std::string("puts particles outside the domain along ") + kAxes[d] +
+               std::string("puts particles outside the domain along ") + axis_name(d) +
                    " (domain is [" + fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
       if (std::llround((fc.hi[d] - fc.lo[d]) / c.spacing) < 1)
         r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
                std::string("the block is thinner than one particle spacing (") + fmt_g(c.spacing) +
-                   " m) along " + kAxes[d]);
+                   " m) along " + axis_name(d));
       // The last lattice site sits at lo + (n - 1/2) dx, half a spacing from hi when the extent
       // is a whole number of spacings. A half-integer extent puts it on the wall (its own mirror
       // image) or, rounded down, a whole spacing away (a gap of two between it and its image);
@@ -305,8 +286,8 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       const bool on_wall = std::abs(fc.hi[d] - c.hi[d]) < 1e-6 * c.spacing;
       if (on_wall && c.walls[2 * d + 1] != WallType::none && (gap < 1e-3 || gap > 1.0 - 1e-3))
         r.fail(static_cast<const YAML::Node&>(f)["hi"], path + ".hi",
-               std::string("puts its last particle along ") + kAxes[d] + " " + fmt_g(gap) +
-                   " spacings from the mirror wall " + kAxes[d] +
+               std::string("puts its last particle along ") + axis_name(d) + " " + fmt_g(gap) +
+                   " spacings from the mirror wall " + axis_name(d) +
                    "_hi instead of 1/2 (the extent, " + fmt_g(fc.hi[d] - fc.lo[d]) + " m, is " +
                    fmt_g(cells) + " spacings of " + fmt_g(c.spacing) +
                    " m): make it a whole number of spacings");
@@ -321,24 +302,20 @@ void read_fill(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                "overlaps fill[" + std::to_string(k) + "] (line " + std::to_string(c.fill[k].line) +
                    "); fill blocks must not overlap");
     }
-    fc.initial_pressure =
-        r.get_choice(f, path, "initial_pressure", {"hydrostatic", "zero"}, "hydrostatic") == "zero"
-            ? InitialPressure::zero
-            : InitialPressure::hydrostatic;
+    fc.initial_pressure = choice(r, f, path, "initial_pressure") == "zero"
+                              ? InitialPressure::zero
+                              : InitialPressure::hydrostatic;
     c.fill.push_back(fc);
   }
 }
 
 void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node ph = r.get_map(root, "", "physics", true);
-  c.gravity = r.get_vector(ph, "physics", "gravity", c.dimension, any_number("m/s^2"), {0, 0, 0});
-  c.density = r.get_choice(ph, "physics", "density", {"continuity", "summation"}, "continuity") ==
-                      "summation"
-                  ? DensityModel::summation
-                  : DensityModel::continuity;
+  c.gravity = vector_or(r, ph, "physics", "gravity", c.dimension, {0, 0, 0});
+  c.density = choice(r, ph, "physics", "density") == "summation" ? DensityModel::summation
+                                                                 : DensityModel::continuity;
   YAML::Node v = r.get_map(ph, "physics", "viscosity", true);
-  const std::string model =
-      r.get_choice(v, "physics.viscosity", "model", {"monaghan", "hu_adams", "none"}, "monaghan");
+  const std::string model = choice(r, v, "physics.viscosity", "model");
   c.viscosity = model == "hu_adams"   ? ViscosityModel::hu_adams
                 : model == "monaghan" ? ViscosityModel::monaghan
                                       : ViscosityModel::none;
@@ -348,15 +325,12 @@ void read_physics(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (shock && c.viscosity == ViscosityModel::hu_adams)
     r.fail(static_cast<const YAML::Node&>(v)["model"], "physics.viscosity.model",
            "the shock stage takes monaghan or none");
-  c.av_alpha = r.get_number(v, "physics.viscosity", "alpha", non_negative(""), shock ? 1.0 : 0.05);
-  c.av_beta = r.get_number(v, "physics.viscosity", "beta", non_negative(""), shock ? 10.0 : 0.0);
-  c.av_epsilon =
-      r.get_number(v, "physics.viscosity", "epsilon", between(1e-6, 1.0, ""), shock ? 0.1 : 0.01);
-  c.momentum_reference_pressure =
-      r.get_number(ph, "physics", "momentum_reference_pressure", any_number("Pa"), 0.0);
-  c.interface_sharpness =
-      r.get_number(ph, "physics", "interface_sharpness", between(0, 1, ""), 0.08);
-  c.surface_tension = r.get_number(ph, "physics", "surface_tension", non_negative("N/m"), 0.0);
+  c.av_alpha = number_alt(r, v, "physics.viscosity", "alpha", shock);
+  c.av_beta = number_alt(r, v, "physics.viscosity", "beta", shock);
+  c.av_epsilon = number_alt(r, v, "physics.viscosity", "epsilon", shock);
+  c.momentum_reference_pressure = number(r, ph, "physics", "momentum_reference_pressure");
+  c.interface_sharpness = number(r, ph, "physics", "interface_sharpness");
+  c.surface_tension = number(r, ph, "physics", "surface_tension");
   if (c.multiphase() && c.density != DensityModel::summation)
     r.fail(static_cast<const YAML::Node&>(ph)["density"], "physics.density",
            "a case with a liquid and a gas needs the summation density (Hu & Adams 2006, thesis "
@@ -374,35 +348,30 @@ void read_detonation(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     return;
   }
   YAML::Node d = r.get_map(root, "", "detonation", true);
-  c.detonation = r.get_choice(d, "detonation", "mode", {"programmed", "instantaneous"},
-                              "programmed") == "instantaneous"
+  c.detonation = choice(r, d, "detonation", "mode") == "instantaneous"
                      ? DetonationMode::instantaneous
                      : DetonationMode::programmed;
   // Read in both modes (the instantaneous one ignores them), so that a case switches modes with
   // one --set.
-  c.detonation_point = r.get_vector(d, "detonation", "point", c.dimension, any_number("m"), c.lo);
+  c.detonation_point = vector_or(r, d, "detonation", "point", c.dimension, c.lo);
   for (int k = 0; k < c.dimension; ++k)
     if (c.detonation_point[k] < c.lo[k] || c.detonation_point[k] > c.hi[k])
       r.fail(static_cast<const YAML::Node&>(d)["point"], "detonation.point",
-             std::string("is outside the domain along ") + kAxes[k]);
-  c.burn_width = r.get_number(d, "detonation", "burn_width", positive(""), 1.5);
-  c.compression_burn = r.get_bool(d, "detonation", "compression_burn", true);
+             std::string("is outside the domain along ") + axis_name(k));
+  c.burn_width = number(r, d, "detonation", "burn_width");
+  c.compression_burn = boolean(r, d, "detonation", "compression_burn");
 }
 
 void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node t = r.get_map(root, "", "time");
-  c.t_end = r.get_number(t, "time", "end", positive("s"));
-  c.cfl =
-      r.get_number(t, "time", "cfl", {0.0, 2.0, true, false, "a number in range (0, 2]", ""}, 0.25);
-  c.force_factor = r.get_number(t, "time", "force_factor",
-                                {0.0, 2.0, true, false, "a number in range (0, 2]", ""}, 0.25);
-  c.viscous_factor = r.get_number(t, "time", "viscous_factor",
-                                  {0.0, 1.0, true, false, "a number in range (0, 1]", ""}, 0.125);
-  c.max_steps = r.get_integer(t, "time", "max_steps", 0, 1000000000000L, 0);
-  c.reorder_every = r.get_integer(t, "time", "reorder_every", 1, 1000000, 20);
-  const std::string scheme = r.get_choice(
-      t, "time", "scheme", {"predictor_corrector", "position_verlet"}, "predictor_corrector");
-  c.stop_at_rebound = r.get_choice(t, "time", "stop_at", {"end", "rebound"}, "end") == "rebound";
+  c.t_end = number(r, t, "time", "end");
+  c.cfl = number(r, t, "time", "cfl");
+  c.force_factor = number(r, t, "time", "force_factor");
+  c.viscous_factor = number(r, t, "time", "viscous_factor");
+  c.max_steps = integer(r, t, "time", "max_steps");
+  c.reorder_every = integer(r, t, "time", "reorder_every");
+  const std::string scheme = choice(r, t, "time", "scheme");
+  c.stop_at_rebound = choice(r, t, "time", "stop_at") == "rebound";
   if (scheme == "position_verlet") {
     c.scheme = TimeScheme::position_verlet;
     if (c.stage != StageKind::bubble || c.density != DensityModel::summation)
@@ -415,37 +384,34 @@ void read_time(YamlReader& r, YAML::Node& root, CaseConfig& c) {
 
 void read_decomposition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node m = r.get_map(root, "", "decomposition", true);
-  c.rebalance_threshold =
-      r.get_number(m, "decomposition", "rebalance_threshold",
-                   {1.0, 1e300, true, false, "a number greater than 1", ""}, 1.1);
-  c.rebalance_every = r.get_integer(m, "decomposition", "rebalance_every", 1, 1000000, 20);
-  c.orb_weights = r.get_choice(m, "decomposition", "weights", {"neighbours", "uniform"},
-                               "neighbours") == "neighbours"
-                      ? OrbWeights::neighbours
-                      : OrbWeights::uniform;
+  c.rebalance_threshold = number(r, m, "decomposition", "rebalance_threshold");
+  c.rebalance_every = integer(r, m, "decomposition", "rebalance_every");
+  c.orb_weights = choice(r, m, "decomposition", "weights") == "neighbours" ? OrbWeights::neighbours
+                                                                           : OrbWeights::uniform;
 }
 
 void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node o = r.get_map(root, "", "output", true);
-  c.output_interval = r.get_number(o, "output", "interval", positive("s"), c.t_end / 10);
+  c.output_interval = number_or(r, o, "output", "interval", c.t_end / 10);
   c.diagnostics_interval =
-      r.get_number(o, "output", "diagnostics_interval", positive("s"), c.output_interval / 10);
-  c.progress_seconds = r.get_number(o, "output", "progress_seconds", positive("s"), 3.0);
-  c.dam_front = r.get_bool(o, "output", "dam_front", false);
-  if (c.stage == StageKind::shock) c.energy_csv = r.get_bool(o, "output", "energy", true);
-  c.bubble = r.get_bool(o, "output", "bubble", c.has_gas());
+      number_or(r, o, "output", "diagnostics_interval", c.output_interval / 10);
+  c.progress_seconds = number(r, o, "output", "progress_seconds");
+  c.dam_front = boolean(r, o, "output", "dam_front");
+  if (c.stage == StageKind::shock) c.energy_csv = boolean(r, o, "output", "energy");
+  c.bubble = boolean_or(r, o, "output", "bubble", c.has_gas());
   if (c.stop_at_rebound && !c.bubble)
     r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",
            "rebound follows the gas volume of bubble.csv: the case needs a gas and "
            "output.bubble: true");
   if (!r.has(o, "bubble_symmetry")) return;
+  (void)spec("output", "bubble_symmetry", KeyType::faces);
   const YAML::Node list = r.get_sequence(o, "output", "bubble_symmetry");
   for (const YAML::Node& item : list) {
     std::string face = item.IsScalar() ? item.Scalar() : "";
     int k = -1;
     for (int d = 0; d < c.dimension; ++d)
       for (int s = 0; s < 2; ++s)
-        if (face == std::string(kAxes[d]) + (s == 0 ? "_lo" : "_hi")) k = 2 * d + s;
+        if (face == std::string(axis_name(d)) + (s == 0 ? "_lo" : "_hi")) k = 2 * d + s;
     if (k < 0)
       r.fail(item, "output.bubble_symmetry",
              "expected a list of domain faces (x_lo, x_hi, y_lo, ...), got '" + face + "'");
@@ -458,48 +424,10 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   }
 }
 
-/// The keys `transition:` and `charge:` share: depth, tolerance, k1, rmax (the sizing),
-/// water_sound_speed (of Keller-Miksis), atmospheric_pressure and gravity (of
-/// P_ref = P_atm + rho g D).
-void read_criterion(YamlReader& r, YAML::Node& map, const std::string& path, TransitionConfig& tc) {
-  tc.enabled = true;
-  tc.depth = r.get_number(map, path, "depth", non_negative("m"));
-  tc.tolerance = r.get_number(map, path, "tolerance",
-                              {0.0, 1.0, true, true, "a number in range (0, 1)", ""}, 0.005);
-  tc.k1 = r.get_number(map, path, "k1", positive("Pa (kg/m^3)^-1.25"), 1.396e5);
-  const std::string rm =
-      r.get_choice(map, path, "rmax", {"keller_miksis", "rayleigh_plesset", "empirical", "mean"},
-                   "keller_miksis");
-  tc.rmax = rm == "mean" ? 0 : rm == "rayleigh_plesset" ? 1 : rm == "empirical" ? 2 : 3;
-  tc.water_sound_speed = r.get_number(map, path, "water_sound_speed", positive("m/s"), 1500.0);
-  tc.atmospheric_pressure =
-      r.get_number(map, path, "atmospheric_pressure", non_negative("Pa"), 101325.0);
-  tc.gravity = r.get_number(map, path, "gravity", non_negative("m/s^2"), 9.81);
-}
-
-/// transition: {depth, tolerance, k1, symmetry, rmax, water_density, water_sound_speed,
-/// atmospheric_pressure, gravity} (optional; the shock stage in 3D only).
-void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
-  if (!r.has(root, "transition")) return;
-  const YAML::Node& croot = root;
-  if (c.stage != StageKind::shock || !(c.dimension == 3 || c.geometry == Geometry::spherical))
-    r.fail(croot["transition"], "transition",
-           "the transition criterion needs stage: shock and dimension: 3 or domain.geometry: "
-           "spherical (the K1 law is for a spherical bubble)");
-  YAML::Node t = r.get_map(root, "", "transition", true);
-  TransitionConfig& tc = c.transition;
-  read_criterion(r, t, "transition", tc);
-  const std::string sym = r.get_choice(t, "transition", "symmetry", {"1", "2", "4", "8"}, "1");
-  tc.symmetry = std::stod(sym);
-  if (c.geometry == Geometry::spherical && tc.symmetry != 1.0)
-    r.fail(static_cast<const YAML::Node&>(t)["symmetry"], "transition.symmetry",
-           "must be 1 with domain.geometry: spherical (the 1D sphere is the whole charge)");
-  tc.water_density = r.get_number(t, "transition", "water_density", positive("kg/m^3"), 1000.0);
-}
-
 /// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".
 void read_checkpoint_every(YamlReader& r, YAML::Node& k, CaseConfig& c) {
   if (!r.has(k, "every")) k["every"] = "off";
+  (void)spec("checkpoint", "every", KeyType::text);
   const std::string text = r.get_string(k, "checkpoint", "every");
   const auto bad = [&](const std::string& why) {
     r.fail(k["every"], "checkpoint.every",
@@ -536,7 +464,7 @@ void read_gauges(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     r.expect_map(g, path);
     GaugeConfig gc;
     gc.line = g.Mark().line + 1;
-    gc.name = r.get_string(g, path, "name");
+    gc.name = name(r, g, path, "name");
     const YAML::Node& cg = g;
     for (const char ch : gc.name)
       if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
@@ -548,135 +476,24 @@ void read_gauges(YamlReader& r, YAML::Node& root, CaseConfig& c) {
         r.fail(cg["name"], path + ".name",
                "\"" + gc.name + "\" is already the name of the gauge on line " +
                    std::to_string(o.line));
-    gc.x = r.get_vector(g, path, "x", c.dimension, any_number("m"));
+    gc.x = vector(r, g, path, "x", c.dimension);
     for (int d = 0; d < c.dimension; ++d)
       if (gc.x[d] < c.lo[d] || gc.x[d] > c.hi[d])
         r.fail(cg["x"], path + ".x",
-               std::string("is outside the domain along ") + kAxes[d] + " (domain is [" +
+               std::string("is outside the domain along ") + axis_name(d) + " (domain is [" +
                    fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
     c.gauges.push_back(gc);
   }
 }
 
-/// charge: {mass, depth, centre, gas, shock_spacing, tolerance, k1, rmax, atmospheric_pressure,
-/// gravity} (optional; a bubble-stage case in 2D or 3D). The water density is the first liquid's.
-void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
-  if (!r.has(root, "charge")) return;
-  const YAML::Node& croot = root;
-  if (c.stage != StageKind::bubble || c.dimension < 2)
-    r.fail(croot["charge"], "charge",
-           "a charge needs a bubble-stage case in 2D or 3D (its shock stage runs on its own, in 1D "
-           "spherical symmetry, before the bubble stage)");
-  YAML::Node q = r.get_map(root, "", "charge", true);
-  const YAML::Node& cq = q;
-  ChargeConfig& ch = c.charge;
-  ch.enabled = true;
-  ch.line = croot["charge"].Mark().line + 1;
-  ch.mass = r.get_number(q, "charge", "mass", positive("kg"));
-  ch.centre = r.get_vector(q, "charge", "centre", c.dimension, any_number("m"));
-  for (int d = 0; d < c.dimension; ++d)
-    if (ch.centre[d] < c.lo[d] || ch.centre[d] > c.hi[d])
-      r.fail(cq["centre"], "charge.centre",
-             std::string("is outside the domain along ") + kAxes[d] + " (domain is [" +
-                 fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
-  ch.gas = r.get_string(q, "charge", "gas");
-  for (std::size_t k = 0; k < c.materials.size(); ++k)
-    if (c.materials[k].name == ch.gas) ch.gas_index = static_cast<int>(k);
-  if (ch.gas_index < 0) r.fail(cq["gas"], "charge.gas", "no material named \"" + ch.gas + "\"");
-  if (c.materials[ch.gas_index].phase != MaterialPhase::gas)
-    r.fail(cq["gas"], "charge.gas", "material \"" + ch.gas + "\" is not phase: gas");
-  if (r.has(q, "shock_spacing"))  // written to the resolved case only when given
-    ch.shock_spacing = r.get_number(q, "charge", "shock_spacing", positive("m"));
-  TransitionConfig& tc = ch.transition;
-  read_criterion(r, q, "charge", tc);
-  tc.water_density = 1000.0;
-  for (const MaterialConfig& m : c.materials)
-    if (m.phase == MaterialPhase::liquid) {
-      tc.water_density = m.density;
-      break;
-    }
-}
-
 void read_checkpoint(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   YAML::Node k = r.get_map(root, "", "checkpoint", true);
   read_checkpoint_every(r, k, c);
-  c.checkpoint_wall_seconds = r.get_number(k, "checkpoint", "wall_seconds", non_negative("s"), 0);
-  c.checkpoint_keep = r.get_integer(k, "checkpoint", "keep", 1, 1000000, 2);
-}
-
-bool restart_may_change(const std::string& path) {
-  return path == "time.end" || path == "time.max_steps" || path == "output" ||
-         path.rfind("output.", 0) == 0 || path == "checkpoint" || path.rfind("checkpoint.", 0) == 0;
-}
-
-std::string scalar_text(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return n.Scalar();
-  return n.IsMap() ? "a map" : "a list";
-}
-
-bool same_scalar(const YAML::Node& a, const YAML::Node& b) {
-  if (a.Scalar() == b.Scalar()) return true;
-  double x = 0, y = 0;
-  bool p = false, q = false;
-  if (YAML::convert<double>::decode(a, x) && YAML::convert<double>::decode(b, y)) return x == y;
-  if (YAML::convert<bool>::decode(a, p) && YAML::convert<bool>::decode(b, q)) return p == q;
-  return false;
-}
-
-/// First difference below `path` ("" at the root), or "".
-std::string first_difference(const YAML::Node& a, const YAML::Node& b, const std::string& path) {
-  if (restart_may_change(path)) return "";
-  const auto differ = [&](const std::string& p, const YAML::Node& x, const YAML::Node& y) {
-    return p + " (" + scalar_text(x) + " then, " + scalar_text(y) + " now)";
-  };
-  if (a.Type() != b.Type()) return differ(path, a, b);
-  if (a.IsScalar()) return same_scalar(a, b) ? "" : differ(path, a, b);
-  if (a.IsSequence()) {
-    if (a.size() != b.size())
-      return path + " (" + std::to_string(a.size()) + " entries then, " + std::to_string(b.size()) +
-             " now)";
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      const std::string d = first_difference(a[k], b[k], path + "[" + std::to_string(k) + "]");
-      if (!d.empty()) return d;
-    }
-    return "";
-  }
-  if (!a.IsMap()) return "";
-  std::vector<std::string> keys_a, keys_b;
-  for (auto it = a.begin(); it != a.end(); ++it) keys_a.push_back(it->first.Scalar());
-  for (auto it = b.begin(); it != b.end(); ++it) keys_b.push_back(it->first.Scalar());
-  for (const std::string& k : keys_a) {
-    const std::string p = YamlReader::join(path, k);
-    const YAML::Node bk = b[k];
-    if (!bk.IsDefined()) {
-      if (restart_may_change(p)) continue;
-      return p + " (" + scalar_text(a[k]) + " then, missing now)";
-    }
-    const std::string d = first_difference(a[k], bk, p);
-    if (!d.empty()) return d;
-  }
-  for (const std::string& k : keys_b) {
-    const std::string p = YamlReader::join(path, k);
-    if (!a[k].IsDefined() && !restart_may_change(p))
-      return p + " (missing then, " + scalar_text(b[k]) + " now)";
-  }
-  if (path == "materials" && keys_a != keys_b)
-    return "materials (the order of the materials, which is their index, changed)";
-  return "";
+  c.checkpoint_wall_seconds = number(r, k, "checkpoint", "wall_seconds");
+  c.checkpoint_keep = integer(r, k, "checkpoint", "keep");
 }
 
 }  // namespace
-
-std::string restart_difference(const std::string& then, const YAML::Node& now) {
-  YAML::Node old;
-  try {
-    old = YAML::Load(then);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("the recorded case is not valid YAML: " + e.msg);
-  }
-  return first_difference(old, now, "");
-}
 
 bool CaseConfig::has_gas() const {
   for (const FillConfig& f : fill)
@@ -699,13 +516,12 @@ CaseConfig read_case(YamlReader& r) {
   CaseConfig c;
   c.source = r.file();
   YAML::Node& root = r.root();
-  c.name = r.get_string(root, "", "case");
-  c.dimension = static_cast<int>(r.get_integer(root, "", "dimension", 1, 3));
+  c.name = name(r, root, "", "case");
+  c.dimension = static_cast<int>(integer(r, root, "", "dimension"));
   // Written to the resolved case only when given, so that a bubble-stage case's
   // config.resolved.yaml does not list it.
   if (r.has(root, "stage"))
-    c.stage = r.get_choice(root, "", "stage", {"bubble", "shock"}) == "shock" ? StageKind::shock
-                                                                              : StageKind::bubble;
+    c.stage = choice(r, root, "", "stage") == "shock" ? StageKind::shock : StageKind::bubble;
   read_domain(r, root, c);
   read_particles(r, root, c);
   read_materials(r, root, c);
@@ -780,7 +596,7 @@ std::vector<std::string> fill_warnings(const CaseConfig& c) {
         out.push_back(c.source + ":" + std::to_string(fb.line) + ": fill[" + std::to_string(b) +
                       "] (" + fb.material + ") starts " + fmt_g(std::abs(jump)) + " Pa " +
                       (jump > 0 ? "above" : "below") + " fill[" + std::to_string(a) + "] (" +
-                      fa.material + ") where they meet at " + kAxes[n] + " = " + fmt_g(face) +
+                      fa.material + ") where they meet at " + axis_name(n) + " = " + fmt_g(face) +
                       " (each block's hydrostatic pressure counts from its own top): materials." +
                       fb.material + ".background_pressure = " + fix + " removes the jump");
       }

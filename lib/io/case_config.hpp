@@ -1,7 +1,9 @@
 #pragma once
 // The validated case: every setting of a run, in SI units, with defaults filled in.
-// docs/input.md documents each key; read_case() is the schema.
+// The keys, their ranges and defaults are the schema's (io/case_schema.hpp); read_case() reads
+// them.
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -123,9 +125,19 @@ struct ChargeConfig {
   std::array<double, 3> centre{0, 0, 0};  ///< bubble centre in the bubble-stage domain [m]
   std::string gas;                        ///< the gas material the bubble is filled with
   int gas_index = -1;
-  double shock_spacing = 0.0;   ///< shells of the shock stage [m]; 0: charge radius / 40
-  TransitionConfig transition;  ///< depth, tolerance, k1, rmax, water, p_atm, g
-  int line = 0;                 ///< of the charge: key, for messages
+  /// The shock stage's numerics (charge.shock; stage/charge_cases.cpp builds the case).
+  long shock_shells = 40;  ///< shells across the charge radius
+  KernelType shock_kernel = KernelType::gaussian;
+  double shock_h_over_spacing = 1.2;
+  double shock_h_floor = 0.5;
+  double shock_radius = 100.0;  ///< the domain's radius in charge radii
+  double shock_cfl = 0.25;
+  double shock_end = 0.0;  ///< [s]; 0: shock_end_default()
+  /// 2 ms for the thesis's CASE 1 (60.2 g), scaled as W^(1/3) as the times of a charge are.
+  double shock_end_default() const { return 2.0e-3 * std::cbrt(mass / 0.0602); }
+  /// tolerance, k1, rmax as given; depth, P_atm, g and the water from the case (io/case_config.cpp)
+  TransitionConfig transition;
+  int line = 0;  ///< of the charge: key, for messages
 };
 
 struct CaseConfig {

@@ -8,25 +8,11 @@
 
 namespace uwx {
 
-Range positive(const char* unit) {
-  return {0.0, 1e300, true, false, "a positive number", unit};
-}
-Range non_negative(const char* unit) {
-  return {0.0, 1e300, false, false, "a non-negative number", unit};
-}
-Range any_number(const char* unit) {
-  return {-1e300, 1e300, false, false, "a number", unit};
-}
-Range between(double lo, double hi, const char* unit) {
-  return {lo, hi, false, false, "a number in range", unit};
-}
-
 namespace {
 
 std::string describe(const Range& r) {
   std::ostringstream s;
   s << r.what;
-  if (std::string(r.what) == "a number in range") s << " [" << r.lo << ", " << r.hi << "]";
   if (r.unit && *r.unit) s << " in " << r.unit;
   return s.str();
 }

@@ -16,21 +16,15 @@
 
 namespace uwx {
 
-/// A numeric range check with the words used in error messages.
+/// A numeric range check with the words used in error messages (io/case_schema.hpp makes them).
 struct Range {
   double lo = -1e300, hi = 1e300;
   bool lo_open = false, hi_open = false;
-  const char* what = "a number";  ///< e.g. "a positive number"
+  std::string what = "a number";  ///< e.g. "a positive number"
   const char* unit = "";          ///< SI unit for messages, e.g. "kg/m^3"
 
   bool ok(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 };
-
-/// Common ranges.
-Range positive(const char* unit = "");
-Range non_negative(const char* unit = "");
-Range any_number(const char* unit = "");
-Range between(double lo, double hi, const char* unit = "");
 
 class YamlReader {
  public:

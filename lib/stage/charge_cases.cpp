@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
+#include "io/case_schema.hpp"
 #include "io/config_error.hpp"
 #include "io/format_double.hpp"
 
@@ -11,11 +11,7 @@ namespace uwx {
 
 namespace {
 
-constexpr double kTntDensity = 1630.0;  // JwlEos default rho0 (TNT)
-
-const char* rmax_name(int r) {
-  return r == 0 ? "mean" : r == 1 ? "rayleigh_plesset" : r == 2 ? "empirical" : "keller_miksis";
-}
+const double kTntDensity = JwlEos{}.rho0;  // TNT (the JWL defaults are TNT's)
 
 }  // namespace
 
@@ -23,60 +19,69 @@ double charge_radius(double mass) {
   return std::cbrt(3.0 * mass / (4.0 * std::numbers::pi * kTntDensity));
 }
 
-std::string shock_case_yaml(const CaseConfig& c) {
+CaseConfig shock_case(const CaseConfig& c) {
   const ChargeConfig& q = c.charge;
   const double rc = charge_radius(q.mass);
+  const double outer = q.shock_radius * rc;
+  CaseConfig s;  // the member defaults are the keys' defaults (io/case_schema.cpp)
+  s.source = c.source;
+  s.name = c.name + "_shock";
+  s.dimension = 1;
+  s.stage = StageKind::shock;
+  s.lo = {0, 0, 0};
+  s.hi = {outer, 0, 0};
+  s.geometry = Geometry::spherical;
+  s.walls = {WallType::free_slip, WallType::free_slip};
   // dx = rc / N: the charge's edge falls between two shells, and its lattice mass is the
   // charge's to -1/(4 N^2) (midpoint rule of 4 pi r^2 dr).
-  const double want = q.shock_spacing > 0 ? q.shock_spacing : rc / 40.0;
-  const long n = std::max(4L, std::lround(rc / want));
-  const double dx = rc / static_cast<double>(n);
-  const double outer = 100.0 * rc;  // the wall's reflection returns long after the transition
-  const double scale = std::cbrt(q.mass / 0.0602);  // times scale as W^(1/3) (CASE 1: 60.2 g)
-  const double t_end = 2.0e-3 * scale;
-  const TransitionConfig& t = q.transition;
-  const auto f = [](double x) { return format_double(x); };
-  std::ostringstream y;
-  y << "# The shock stage of the charge of " << c.source
-    << " (written by uwx; docs/input.md \"charge\"):\n"
-    << "# " << f(q.mass) << " kg of TNT, radius " << f(rc)
-    << " m, in free-field water, 1D spherical.\n"
-    << "case: " << c.name << "_shock\n"
-    << "dimension: 1\n"
-    << "stage: shock\n"
-    << "domain:\n"
-    << "  lo: [0.0]\n"
-    << "  hi: [" << f(outer) << "]\n"
-    << "  geometry: spherical\n"
-    << "  walls: {x_lo: free_slip, x_hi: free_slip}\n"
-    << "particles:\n"
-    << "  spacing: " << f(dx) << "\n"
-    << "  kernel: gaussian\n"
-    << "  h_over_spacing: 1.2\n"
-    << "  h_floor: 0.5\n"
-    << "materials:\n"
-    << "  tnt: {eos: jwl, density: " << f(kTntDensity) << "}\n"
-    << "  water: {eos: mie_gruneisen, density: 1000}\n"
-    << "fill:\n"
-    << "  - {material: tnt, lo: [0.0], hi: [" << f(rc) << "]}\n"
-    << "  - {material: water, lo: [" << f(rc) << "], hi: [" << f(outer) << "]}\n"
-    << "physics:\n"
-    << "  density: continuity\n"
-    << "  viscosity: {model: monaghan, alpha: 1.0, beta: 10.0, epsilon: 0.1}\n"
-    << "detonation: {mode: programmed, point: [0.0]}\n"
-    << "transition:\n"
-    << "  depth: " << f(t.depth) << "\n"
-    << "  tolerance: " << f(t.tolerance) << "\n"
-    << "  k1: " << f(t.k1) << "\n"
-    << "  rmax: " << rmax_name(t.rmax) << "\n"
-    << "  water_density: " << f(t.water_density) << "\n"
-    << "  water_sound_speed: " << f(t.water_sound_speed) << "\n"
-    << "  atmospheric_pressure: " << f(t.atmospheric_pressure) << "\n"
-    << "  gravity: " << f(t.gravity) << "\n"
-    << "time: {end: " << f(t_end) << ", cfl: 0.25}\n"
-    << "output: {interval: " << f(t_end / 20) << ", diagnostics_interval: " << f(1e-6 * scale)
-    << "}\n";
-  return y.str();
+  s.spacing = rc / static_cast<double>(q.shock_shells);
+  s.kernel = q.shock_kernel;
+  s.h_over_spacing = q.shock_h_over_spacing;
+  s.h_floor = q.shock_h_floor;
+
+  MaterialConfig tnt;  // JwlEos's defaults are TNT's
+  tnt.name = "tnt";
+  tnt.eos = EosType::jwl;
+  tnt.density = kTntDensity;
+  tnt.jwl.rho0 = kTntDensity;
+  MaterialConfig water;  // the case's water, Mie-Grueneisen (its defaults: AWG water)
+  water.name = "water";
+  water.eos = EosType::mie_gruneisen;
+  water.density = q.transition.water_density;
+  water.mie_gruneisen.rho0 = water.density;
+  s.materials = {tnt, water};
+  FillConfig charge, around;
+  charge.material = "tnt";
+  charge.material_index = 0;
+  charge.lo = {0, 0, 0};
+  charge.hi = {rc, 0, 0};
+  around.material = "water";
+  around.material_index = 1;
+  around.lo = {rc, 0, 0};
+  around.hi = {outer, 0, 0};
+  charge.line = around.line = q.line;
+  s.fill = {charge, around};
+
+  // The shock stage's viscosity (thesis §2.3.2): the schema's shock-stage defaults.
+  s.density = DensityModel::continuity;
+  s.viscosity = ViscosityModel::monaghan;
+  s.av_alpha = key_spec("physics.viscosity.alpha").alt;
+  s.av_beta = key_spec("physics.viscosity.beta").alt;
+  s.av_epsilon = key_spec("physics.viscosity.epsilon").alt;
+  s.detonation = DetonationMode::programmed;
+  s.detonation_point = {0, 0, 0};
+
+  s.t_end = q.shock_end > 0 ? q.shock_end : q.shock_end_default();
+  s.cfl = q.shock_cfl;
+  s.output_interval = s.t_end / 20;
+  s.diagnostics_interval = 1e-6 * std::cbrt(q.mass / 0.0602);  // times scale as W^(1/3)
+  s.progress_seconds = c.progress_seconds;
+  s.energy_csv = true;
+  s.transition = q.transition;
+  s.transition.enabled = true;
+  // Its checkpoints and restart check hold the explosion case: it makes this one.
+  s.resolved_yaml = c.resolved_yaml;
+  return s;
 }
 
 CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s) {

@@ -15,10 +15,11 @@ namespace uwx {
 /// Radius of a TNT sphere of `mass` kg at 1630 kg/m^3 [m].
 double charge_radius(double mass);
 
-/// The YAML text of the charge's shock-stage case: TNT (JWL) to the charge radius in
-/// Mie-Grueneisen water out to 100 charge radii, 1D spherical, programmed burn from the centre,
-/// the transition criterion of `charge:`; named <case>_shock. Read it with read_case.
-std::string shock_case_yaml(const CaseConfig& bubble_case);
+/// The charge's shock-stage case: TNT (JWL) to the charge radius in the case's water
+/// (Mie-Grueneisen, its density) out to charge.shock.radius charge radii, 1D spherical,
+/// programmed burn from the centre, the numerics of charge.shock and the transition criterion of
+/// charge:; named <case>_shock. Its resolved_yaml is the explosion case's, which makes it.
+CaseConfig shock_case(const CaseConfig& bubble_case);
 
 /// `bubble_case` with the bubble of `sizing`: a sphere (2D: circle) of the charge's gas
 /// material, radius sizing.r_max_used, at charge.centre, the gas law's pressure P(Rmax) at the

@@ -386,9 +386,6 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   const bool restart = !opt.restart_file.empty();
   const bool restart_bubble =
       restart && read_checkpoint_meta(opt.restart_file, comm).dimension == cfg.dimension;
-  const std::string shock_name = cfg.name + "_shock.yaml";
-  const std::string yaml = shock_case_yaml(cfg);
-  if (!restart) write_text_file(out / shock_name, yaml, comm);
   std::optional<bubble::BubbleSizing> sizing;
   if (restart_bubble) {
     // The sizing the checkpoint's run wrote next to it; a restart into another folder gets a copy.
@@ -402,12 +399,12 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
                                "gas at P(Rmax) = {:.5g} Pa from {}",
                                sizing->r_max_used, sizing->p_at_r_max, json));
   } else {
-    YamlReader reader = YamlReader::from_string(yaml, (out / shock_name).string());
-    const CaseConfig shock = read_case(reader);
+    const CaseConfig shock = shock_case(cfg);
     log_line(comm, fmt::format("uwx: stage 1 of 2: the shock stage of {:.6g} kg of TNT (radius "
-                               "{:.4g} m) at {:g} m depth, 1D spherical ({}), until the transition",
+                               "{:.4g} m) at {:g} m depth, 1D spherical ({} shells across the "
+                               "charge, out to {:.4g} m), until the transition",
                                cfg.charge.mass, charge_radius(cfg.charge.mass),
-                               cfg.charge.transition.depth, (out / shock_name).string()));
+                               cfg.charge.transition.depth, cfg.charge.shock_shells, shock.hi[0]));
     RunOptions shock_opt = opt;
     shock_opt.final_checkpoint = false;
     const RunSummary first = run_one(shock, shock_opt, comm);

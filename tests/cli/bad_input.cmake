@@ -282,7 +282,7 @@ uwx_bad_input(material_sound_speed_and_reference_pressure
   EXPECT "case.yaml:13: materials.water.reference_pressure: give sound_speed or reference_pressure, not both")
 uwx_bad_input(polytropic_exponent_zero
   EDIT "    sound_speed: 20\n" "    eos: polytropic\n    pressure: 1000\n    exponent: 0\n"
-  EXPECT "case.yaml:14: materials.water.exponent: expected a number in (0, 20], got 0")
+  EXPECT "case.yaml:14: materials.water.exponent: expected a number in range (0, 20], got 0")
 uwx_bad_input(polytropic_without_pressure
   EDIT "    sound_speed: 20\n" "    eos: polytropic\n"
   EXPECT "materials.water.pressure: missing required key")
@@ -403,20 +403,26 @@ uwx_bad_input(decomposition_weights_unknown ARGS --set decomposition.weights=ran
   EXPECT "--set decomposition.weights: expected one of neighbours, uniform, got \"random\"")
 uwx_bad_input(momentum_reference_pressure_not_a_number ARGS --set physics.momentum_reference_pressure=abc
   EXPECT "--set physics.momentum_reference_pressure: expected a number in Pa, got \"abc\"")
-uwx_bad_input(charge_gas_unknown EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: air"
-  EXPECT "case.yaml:26: charge.gas: no material named \"air\"")
-uwx_bad_input(charge_gas_not_a_gas EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: water"
-  EXPECT "case.yaml:26: charge.gas: material \"water\" is not phase: gas")
-uwx_bad_input(charge_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 1.5]\n  gas: water"
-  EXPECT "case.yaml:25: charge.centre: is outside the domain along y")
-uwx_bad_input(charge_without_mass EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: water"
+uwx_bad_input(charge_gas_unknown EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: air"
+  EXPECT "case.yaml:25: charge.gas: no material named \"air\"")
+uwx_bad_input(charge_gas_not_a_gas EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: water"
+  EXPECT "case.yaml:25: charge.gas: material \"water\" is not phase: gas")
+uwx_bad_input(charge_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 1.5]\n  gas: water"
+  EXPECT "case.yaml:24: charge.centre: is outside the domain along y")
+uwx_bad_input(charge_depth_restated EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: gas"
+  EXPECT "case.yaml:25: charge.depth: not a key of charge: the depth is the charge centre's distance below the top of the liquid block that holds it")
+uwx_bad_input(charge_shock_shells_too_few EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas\n  shock: {shells: 2}"
+  EXPECT "case.yaml:27: charge.shock.shells: expected an integer in [4, 1000000], got 2")
+uwx_bad_input(charge_without_mass EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  centre: [0.5, 0.5]\n  gas: water"
   EXPECT "case.yaml:23: charge.mass: missing required key")
 uwx_bad_input(cavitation_pressure_above_the_background ARGS --set materials.water.cavitation_pressure=2339
   EXPECT "--set materials.water.cavitation_pressure: must be below the material's background_pressure (0 Pa)")
 uwx_bad_input(cavitation_pressure_not_a_number ARGS --set materials.water.cavitation_pressure=vapour
   EXPECT "--set materials.water.cavitation_pressure: expected a number in Pa, got \"vapour\"")
 uwx_bad_input(cavitation_default_of_an_explosion_above_the_background EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
-  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  depth: 3.5\n  centre: [0.5, 0.5]\n  gas: gas"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas"
   EXPECT "case.yaml:11: materials.water: the cavitation cut-off of an explosion case (cavitation_pressure, default 2339 Pa) is not below the material's background_pressure (0 Pa)")
 uwx_bad_input(inner_pressure_unknown EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: 0.1, inner_pressure: hydrostatic}"
   EXPECT "case.yaml:15: fill[1].inner_pressure: expected one of equilibrium, absolute, got \"hydrostatic\"")

@@ -63,14 +63,14 @@ TEST(Cavitation, OnByDefaultInAnExplosionCaseOnly) {
   EXPECT_FALSE(std::isfinite(plain.materials[0].cavitation_pressure));
   EXPECT_EQ(resolved.find("cavitation_pressure"), std::string::npos);
   const CaseConfig explosion =
-      read("charge: {mass: 0.055, depth: 3.5, centre: [0.5, 0.5], gas: gas}\n", &resolved);
+      read("charge: {mass: 0.055, centre: [0.5, 0.5], gas: gas}\n", &resolved);
   EXPECT_EQ(explosion.materials[0].cavitation_pressure, kWaterVapourPressure20C);
   EXPECT_FALSE(std::isfinite(explosion.materials[1].cavitation_pressure));  // the gas
   EXPECT_NE(resolved.find("cavitation_pressure: 2339"), std::string::npos);
 }
 
 TEST(Cavitation, AValueOrOffReadsBack) {
-  const std::string explosion = "charge: {mass: 0.055, depth: 3.5, centre: [0.5, 0.5], gas: gas}\n";
+  const std::string explosion = "charge: {mass: 0.055, centre: [0.5, 0.5], gas: gas}\n";
   YamlReader off = YamlReader::from_string(std::string(kCase) + explosion, "case.yaml");
   off.set_override("materials.water.cavitation_pressure=off");
   EXPECT_FALSE(std::isfinite(read_case(off).materials[0].cavitation_pressure));

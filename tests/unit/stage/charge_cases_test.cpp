@@ -56,8 +56,7 @@ TEST(ChargeCases, ChargeRadius) {
 
 TEST(ChargeCases, ShockCaseIsASphericalCaseOfTheCharge) {
   const CaseConfig c = bubble_case({1.5, 3.5, 1.5});
-  YamlReader r = YamlReader::from_string(shock_case_yaml(c), "tnt_shock.yaml");
-  const CaseConfig s = read_case(r);
+  const CaseConfig s = shock_case(c);
   EXPECT_EQ(s.name, "tnt_shock");
   EXPECT_EQ(s.dimension, 1);
   EXPECT_EQ(s.stage, StageKind::shock);
@@ -72,6 +71,15 @@ TEST(ChargeCases, ShockCaseIsASphericalCaseOfTheCharge) {
   EXPECT_EQ(s.transition.depth, 3.5);
   EXPECT_EQ(s.transition.rmax, 2);
   EXPECT_EQ(s.transition.symmetry, 1.0);
+  // The water is the case's (density 1000 here), the viscosity the shock stage's defaults.
+  ASSERT_EQ(s.materials.size(), 2u);
+  EXPECT_EQ(s.materials[0].eos, EosType::jwl);
+  EXPECT_EQ(s.materials[1].eos, EosType::mie_gruneisen);
+  EXPECT_EQ(s.materials[1].mie_gruneisen.rho0, c.materials[0].density);
+  EXPECT_EQ(s.av_alpha, 1.0);
+  EXPECT_EQ(s.av_beta, 10.0);
+  EXPECT_EQ(s.av_epsilon, 0.1);
+  EXPECT_EQ(s.t_end, 2.0e-3 * std::cbrt(0.055 / 0.0602));
   // The lattice mass of the 40 shells: sum 4 pi r_i^2 rho0 dx = W (1 - 1/(4 N^2)).
   double w = 0;
   for (int i = 0; i < 40; ++i) w += 4 * std::numbers::pi * std::pow((i + 0.5) * s.spacing, 2);
@@ -120,6 +128,25 @@ TEST(ChargeCases, ABubbleThatDoesNotFitIsRefused) {
   }
   // Centred on a face (a symmetry plane): a half or an octant of the bubble is modelled.
   EXPECT_NO_THROW(bubble_case_with(bubble_case({0.0, 3.5, 0.0}), s));
+}
+
+// The explosion case states its water once: the liquid block that holds the charge gives the
+// depth (below its top), P_atm (its background pressure) and rho; g is physics.gravity's; the
+// shock stage's case is made from it and checkpoints the explosion case.
+TEST(ChargeCases, TheWaterOfTheCaseSizesTheBubble) {
+  YamlReader r = YamlReader::from_file(std::string(UWX_SOURCE_DIR) + "/inputs/tnt55g_ci.yaml");
+  const CaseConfig c = read_case(r);
+  const TransitionConfig& t = c.charge.transition;
+  EXPECT_EQ(t.depth, 3.5);  // 6.9375 - 3.4375
+  EXPECT_EQ(t.atmospheric_pressure, 101325.0);
+  EXPECT_EQ(t.gravity, 9.81);
+  EXPECT_EQ(t.water_density, 1000.0);
+  EXPECT_EQ(t.water_sound_speed, 1500.0);
+  const CaseConfig s = shock_case(c);
+  EXPECT_EQ(s.transition.depth, 3.5);
+  EXPECT_EQ(s.materials[1].density, 1000.0);
+  EXPECT_EQ(s.resolved_yaml, c.resolved_yaml);
+  EXPECT_NE(c.resolved_yaml.find("shells: 40"), std::string::npos);
 }
 
 }  // namespace uwx
