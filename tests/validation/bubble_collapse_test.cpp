@@ -70,19 +70,17 @@ double gas_volume(const ParticleSet<3>& ps) {
 }
 
 struct Collapse {
-  double t_min = 0, r_min = 1e30;       ///< first minimum of R
-  double t_rebound = 0, r_rebound = 0;  ///< the largest R after it
-  double v_max = 0;                     ///< largest particle speed [m/s]
-  double wall = 0;                      ///< wall-clock seconds
+  double t_min = 0, r_min = 1e30;  ///< first minimum of R
+  double v_max = 0;                ///< largest particle speed [m/s]
+  double wall = 0;                 ///< wall-clock seconds
   long steps = 0;
   std::uint64_t particles = 0;
   CaseConfig cfg;
 };
 
 /// Runs the case (with the overrides and those of UWX_BUBBLE_COLLAPSE_SET) to t_stop and tracks
-/// R(t) after every step; with `csv`, writes t,R every diagnostics interval to it.
-Collapse run_collapse(std::vector<std::string> overrides, double t_stop,
-                      const char* csv = nullptr) {
+/// R(t) after every step.
+Collapse run_collapse(std::vector<std::string> overrides, double t_stop) {
   if (const char* extra = std::getenv("UWX_BUBBLE_COLLAPSE_SET")) {
     std::stringstream s(extra);
     for (std::string o; std::getline(s, o, ';');)
@@ -92,32 +90,23 @@ Collapse run_collapse(std::vector<std::string> overrides, double t_stop,
   c.cfg = read(overrides, case_file());
   BubbleStage<3, WendlandC2Kernel<3>> stage(c.cfg, MPI_COMM_WORLD);
   stage.init_particles();
-  std::FILE* out = csv ? std::fopen(csv, "w") : nullptr;
-  if (out) std::fprintf(out, "t,R\n");
-  double next_row = 0;
   bool past_min = false;
   double r_start = 0;  // the SPH radius at t = 0 (the lattice's sphere is not exactly Rmax)
   const double t0 = MPI_Wtime();
   while (stage.time() < t_stop) {
     const double r =
         std::cbrt(3.0 * 8.0 * gas_volume(stage.particles()) / (4.0 * std::numbers::pi));
-    if (out && stage.time() >= next_row) {
-      std::fprintf(out, "%.6e,%.6e\n", stage.time(), r);
-      next_row += c.cfg.diagnostics_interval;
-    }
     if (stage.steps() == 0) r_start = r;
     if (!past_min && r < c.r_min) c.r_min = r, c.t_min = stage.time();
     // Past the minimum once R has fallen by a fifth and grown again by a tenth of that fall.
     if (!past_min && c.r_min < 0.8 * r_start && r > c.r_min + 0.1 * (r_start - c.r_min))
       past_min = true;
-    if (past_min && r > c.r_rebound) c.r_rebound = r, c.t_rebound = stage.time();
     double v = 0;
     for (std::size_t i = 0; i < stage.particles().n_owned; ++i)
       v = std::max(v, stage.particles().v[i].norm());
     c.v_max = std::max(c.v_max, v);
     stage.step();
   }
-  if (out) std::fclose(out);
   c.wall = MPI_Wtime() - t0;
   c.steps = stage.steps();
   c.particles = stage.global_count();
@@ -157,22 +146,6 @@ TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
   EXPECT_LT(std::abs(err), 0.10);
   EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);     // a minimum, not the end of the run
   EXPECT_NEAR(c.t_min, 0.04678, 0.002 * 0.04678);  // regression: the measured t_min, 0.2 %
-}
-
-// The resolution study of docs/validation.md, one row per run (not in CI: minutes per run):
-//   UWX_BUBBLE_COLLAPSE_SET="particles.spacing=0.09" UWX_BUBBLE_COLLAPSE_CSV=r.csv
-//     bubble_collapse_test --gtest_also_run_disabled_tests --gtest_filter=*Study*
-TEST(BubbleCollapse, DISABLED_StudyRow) {
-  const bubble::RpParams rp = collapse_reference();
-  const bubble::RpResult ref = bubble::solve_rayleigh_plesset(rp);
-  const Collapse c = run_collapse({}, 1.15 * ref.period, std::getenv("UWX_BUBBLE_COLLAPSE_CSV"));
-  std::printf(
-      "STUDY dx=%g particles=%llu steps=%ld wall=%.0f t_min=%.5f rp_t_min=%.5f err_t=%+.2f%% "
-      "r_min=%.4f rp_r_min=%.4f t_rebound=%.5f r_rebound=%.4f rp_r_rebound=%.4f "
-      "err_r=%+.2f%% v_max=%.1f c0=%g\n",
-      c.cfg.spacing, static_cast<unsigned long long>(c.particles), c.steps, c.wall, c.t_min,
-      ref.t_min, 100 * (c.t_min / ref.t_min - 1), c.r_min, ref.r_min, c.t_rebound, c.r_rebound,
-      ref.r_max, 100 * (c.r_rebound / ref.r_max - 1), c.v_max, c.cfg.materials[0].sound_speed);
 }
 
 }  // namespace uwx
