@@ -28,6 +28,13 @@ enum class FieldOutput : std::uint8_t {
   on_request  ///< when the stage asks for it (Stage::optional_outputs), as float64
 };
 
+/// What a field of particles merged into one becomes (adapt/split_merge.hpp): the sum (mass,
+/// volume), the mass-weighted mean (position, velocity, intensive fields: so mass, momentum and
+/// internal energy are conserved), the common value (the merge requires it to be the same), or
+/// a value the merge sets itself (density M/V, id, h, key, cost). A split copies every field
+/// into the children but divides the sums among them.
+enum class FieldMerge : std::uint8_t { sum, mass_mean, same, set };
+
 /// What one particle field is, for the code that handles every field alike.
 struct FieldInfo {
   const char* name;  ///< checkpoint dataset and HDF5 field name
@@ -37,6 +44,7 @@ struct FieldInfo {
   bool refreshed;
   bool checkpointed;  ///< part of the state a restart needs (else derived from it)
   FieldOutput output;
+  FieldMerge merge;
 };
 
 /// One row of the registry: the member and its description.
@@ -88,20 +96,22 @@ struct ParticleSet {
   static constexpr auto fields() {
     using S = ParticleSet;
     using O = FieldOutput;
-    return std::make_tuple(field(&S::x, {"position", "m", false, true, O::always}),
-                           field(&S::v, {"velocity", "m/s", false, true, O::always}),
-                           field(&S::p, {"pressure", "Pa", true, true, O::always}),
-                           field(&S::rho, {"density", "kg/m^D", true, true, O::always}),
-                           field(&S::m, {"mass", "kg", false, true, O::always}),
-                           field(&S::vol, {"volume", "m^D", true, true, O::always}),
-                           field(&S::phase, {"phase", "-", false, true, O::always}),
-                           field(&S::id, {"id", "-", false, true, O::always}),
-                           field(&S::e, {"internal_energy", "J/kg", false, true, O::on_request}),
-                           field(&S::h, {"smoothing_length", "m", false, true, O::on_request}),
-                           field(&S::c, {"sound_speed", "m/s", true, true, O::on_request}),
-                           field(&S::mat, {"material", "-", false, true, O::on_request}),
-                           field(&S::key, {"key", "-", false, true, O::never}),
-                           field(&S::cost, {"cost", "-", false, false, O::never}));
+    using M = FieldMerge;
+    return std::make_tuple(
+        field(&S::x, {"position", "m", false, true, O::always, M::mass_mean}),
+        field(&S::v, {"velocity", "m/s", false, true, O::always, M::mass_mean}),
+        field(&S::p, {"pressure", "Pa", true, true, O::always, M::mass_mean}),
+        field(&S::rho, {"density", "kg/m^D", true, true, O::always, M::set}),
+        field(&S::m, {"mass", "kg", false, true, O::always, M::sum}),
+        field(&S::vol, {"volume", "m^D", true, true, O::always, M::sum}),
+        field(&S::phase, {"phase", "-", false, true, O::always, M::same}),
+        field(&S::id, {"id", "-", false, true, O::always, M::set}),
+        field(&S::e, {"internal_energy", "J/kg", false, true, O::on_request, M::mass_mean}),
+        field(&S::h, {"smoothing_length", "m", false, true, O::on_request, M::set}),
+        field(&S::c, {"sound_speed", "m/s", true, true, O::on_request, M::mass_mean}),
+        field(&S::mat, {"material", "-", false, true, O::on_request, M::same}),
+        field(&S::key, {"key", "-", false, true, O::never, M::set}),
+        field(&S::cost, {"cost", "-", false, false, O::never, M::set}));
   }
   static constexpr std::size_t field_count = std::tuple_size_v<decltype(fields())>;
 

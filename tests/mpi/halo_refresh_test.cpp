@@ -66,9 +66,10 @@ TEST(Halo, RefreshSendsTheListedFieldsOnly) {
     ps.p[i] = value(ps.id[i], 1, 2);
     ps.h[i] = value(ps.id[i], 1, 3);
   }
-  constexpr auto e_and_h =
-      std::make_tuple(field(&ParticleSet<2>::e, {"e", "J/kg", false, false, FieldOutput::never}),
-                      field(&ParticleSet<2>::h, {"h", "m", false, false, FieldOutput::never}));
+  constexpr auto e_and_h = std::make_tuple(
+      field(&ParticleSet<2>::e,
+            {"e", "J/kg", false, false, FieldOutput::never, FieldMerge::mass_mean}),
+      field(&ParticleSet<2>::h, {"h", "m", false, false, FieldOutput::never, FieldMerge::set}));
   halo.refresh(ps, MPI_COMM_WORLD, e_and_h);
   for (std::size_t k = ps.n_owned; k < ps.size(); ++k) {
     EXPECT_EQ(ps.e[k], value(ps.id[k], 1, 1));
