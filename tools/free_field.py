@@ -22,8 +22,7 @@ import sys
 import numpy as np
 import yaml
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "tools"))
-import xdmf_fields  # noqa: E402  (shared/tools/xdmf_fields.py)
+from xdmf_series import index_of, read, series  # noqa: E402  (tools/xdmf_series.py)
 
 RHO_TNT = 1630.0
 COLE = (52.16e6, 1.13, 92.5e-6, -0.22)  # kColeTnt
@@ -61,12 +60,12 @@ def load_run(run):
     d = np.genfromtxt(os.path.join(run, "gauges.csv"), delimiter=",", names=True)
     dim = cfg["dimension"]
     dx = float(cfg["particles"]["spacing"])
-    _, items = xdmf_fields.steps(xdmf_fields.find_xmf(run)[0])[0]
-    mat = xdmf_fields.load(items["material"])
+    _, items = series(index_of(run))[0]
+    mat = read(items["material"])
     n_expl = int(np.sum(mat == 0))  # material 0: tnt
-    n_all = len(xdmf_fields.load(items["pressure"]))
+    n_all = len(read(items["pressure"]))
     if cfg["domain"].get("geometry") == "spherical":  # 1D shells: W = sum 4 pi r^2 rho0 dx
-        r = np.asarray(xdmf_fields.load(items["position"]))[:, 0]
+        r = np.asarray(read(items["position"]))[:, 0]
         w = float(np.sum(4 * math.pi * r[mat == 0] ** 2 * RHO_TNT * dx))
         dim = 3  # the laws of a spherical charge
     else:

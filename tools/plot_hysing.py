@@ -3,7 +3,10 @@
 against the MooNMD level-4 reference series, and a table of the benchmark quantities.
 
 usage: /usr/bin/python3 tools/plot_hysing.py OUT.png LABEL=RUN/bubble.csv [LABEL=...]
-           [--reference /work/shared/reference/data/hysing2009_case1_MooNMD_L4_timeseries.csv]
+           [--reference MooNMD_L4_timeseries.csv]
+The reference series (t, -, circularity, y_c, v_c after two header lines) is the FeatFlow
+benchmark's level-4 MooNMD file (featflow.de, "Rising bubble"); without --reference only the
+runs are drawn and the table uses the reference values below.
 Prints, per run: y_c at the last row (t = 3), the largest v_c and its time (raw, and of the
 running mean over 0.2 time units, which removes the acoustic sloshing), the smallest
 circularity and its time, each with its relative error against the reference values
@@ -18,19 +21,22 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 REF = {"y_c3": 1.0818, "v_max": 0.2417, "t_v_max": 0.9239, "c_min": 0.9013, "t_c_min": 1.8999}
-DEFAULT_REF = "/work/shared/reference/data/hysing2009_case1_MooNMD_L4_timeseries.csv"
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
     ap.add_argument("runs", nargs="+", metavar="LABEL=bubble.csv")
-    ap.add_argument("--reference", default=DEFAULT_REF)
+    ap.add_argument("--reference", help="the MooNMD level-4 time series (CSV)")
     a = ap.parse_args()
-    ref = np.genfromtxt(a.reference, delimiter=",", skip_header=2)  # t, -, circularity, y_c, v_c
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
+    ref = None
+    if a.reference:
+        ref = np.genfromtxt(a.reference, delimiter=",", skip_header=2)  # t, -, circularity, y_c, v_c
     for k, (col, name) in enumerate([(3, "y_c"), (4, "v_c"), (2, "circularity")]):
-        ax[k].plot(ref[:, 0], ref[:, col], "k-", lw=2.5, alpha=0.5, label="Hysing et al. 2009 (MooNMD L4)")
+        if ref is not None:
+            ax[k].plot(ref[:, 0], ref[:, col], "k-", lw=2.5, alpha=0.5,
+                       label="Hysing et al. 2009 (MooNMD L4)")
         ax[k].set_xlabel("t")
         ax[k].set_ylabel(name)
     print("| run | y_c(3) | err | v_max (t) | err | v_max, 0.2 running mean (t) | err | circularity min (t) | err |")

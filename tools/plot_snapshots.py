@@ -4,7 +4,6 @@
 usage: /usr/bin/python3 tools/plot_snapshots.py RUN.xmf OUT.png FIELD T1 [T2 ...]
 Draws the particles nearest in time to each T, coloured by FIELD (e.g. pressure).
 """
-import os
 import sys
 
 import matplotlib
@@ -13,21 +12,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "tools"))
-import xdmf_fields  # noqa: E402  (shared/tools/xdmf_fields.py)
+from xdmf_series import read, series  # noqa: E402  (tools/xdmf_series.py)
 
 
 def main():
     xmf, out, field = sys.argv[1], sys.argv[2], sys.argv[3]
     times = [float(t) for t in sys.argv[4:]]
-    steps = xdmf_fields.steps(xmf)
+    steps = series(xmf)
     ncol = 2
     nrow = (len(times) + ncol - 1) // ncol
     fig, axes = plt.subplots(nrow, ncol, figsize=(6 * ncol, 2.6 * nrow), squeeze=False)
     snaps = []
     for t in times:
         tt, items = min(steps, key=lambda s: abs(s[0] - t))
-        snaps.append((tt, xdmf_fields.load(items["position"]), xdmf_fields.load(items[field])))
+        snaps.append((tt, read(items["position"]), read(items[field])))
     allx = np.concatenate([s[1] for s in snaps])
     lo, hi = np.percentile(snaps[0][2], 1), np.percentile(snaps[0][2], 99)  # first snapshot's range
     for ax, (tt, x, f) in zip(axes.flat, snaps):

@@ -19,15 +19,14 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "tools"))
-import xdmf_fields  # noqa: E402  (shared/tools/xdmf_fields.py)
+from xdmf_series import read, series  # noqa: E402  (tools/xdmf_series.py)
 
 P_CJ, D_CJ, P_INTERFACE = 21.0e9, 6930.0, 14.6e9
 
 
 def snapshots(xmf, names):
-    for t, items in xdmf_fields.steps(xmf):
-        yield t, [xdmf_fields.load(items[n]) for n in names]
+    for t, items in series(xmf):
+        yield t, [read(items[n]) for n in names]
 
 
 def front(xmf, lo=0.02, hi=0.08):
@@ -64,12 +63,12 @@ def plot(xmf, out, times):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    steps = xdmf_fields.steps(xmf)
+    steps = series(xmf)
     fig, ax = plt.subplots(figsize=(8, 4))
     for t in times:
         tt, items = min(steps, key=lambda s: abs(s[0] - t))
-        x = xdmf_fields.load(items["position"])[:, 0]
-        p = xdmf_fields.load(items["pressure"])
+        x = read(items["position"])[:, 0]
+        p = read(items["pressure"])
         o = np.argsort(x)
         ax.plot(x[o] * 100, p[o] / 1e9, lw=1.2, label="t = %.1f us" % (tt * 1e6))
     ax.axhline(P_CJ / 1e9, color="k", ls="--", lw=1, label="CJ 21.0 GPa")
