@@ -78,6 +78,12 @@ class CommandLine {
   /// Parses argv. Returns the text to print for --help or --version (then exit 0), nullopt to
   /// run; throws UsageError for a bad command line.
   std::optional<std::string> parse(int argc, char** argv) {
+    // "--opt=" gives no value; CLI11 would take the next argument as it.
+    for (int k = 1; k < argc; ++k) {
+      const std::string arg = argv[k];
+      if (arg.size() > 3 && arg.rfind("--", 0) == 0 && arg.back() == '=')
+        throw usage_error(arg.substr(0, arg.size() - 1) + ": needs a value after the =");
+    }
     try {
       app_.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

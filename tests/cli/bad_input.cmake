@@ -360,6 +360,8 @@ uwx_bad_input(unknown_option ARGS --frobnicate
   EXPECT "unknown option --frobnicate" "usage: uwx CASE.yaml" "uwx --help lists the options")
 uwx_bad_input(option_without_value CMDLINE case.yaml -o
   EXPECT "--output: 1 required DIR missing" "usage: uwx CASE.yaml")
+uwx_bad_input(option_with_empty_value CMDLINE case.yaml --output= out
+  EXPECT "--output: needs a value after the =" "usage: uwx CASE.yaml")
 uwx_bad_input(set_without_argument CMDLINE case.yaml --set
   EXPECT "--set: 1 required k=v missing")
 uwx_bad_input(no_case_file CMDLINE --quiet

@@ -15,6 +15,7 @@ function(uwx_rp_bad label)
 endfunction()
 
 uwx_rp_bad(unknown_option EXPECT "unknown option --frobnicate" ARGS --frobnicate)
+uwx_rp_bad(empty_value EXPECT "--csv: needs a value after the =" ARGS --csv= --P0 5946.2 --R0 0.564057 --depth 3.5)
 uwx_rp_bad(not_a_number EXPECT "--P0: expected a number >= 0 in Pa, got \"abc\""
            ARGS --P0 abc --R0 0.04 --depth 3.5)
 uwx_rp_bad(unit_suffix EXPECT "--depth: expected a number >= 0 in m, got \"3.5m\""
