@@ -19,7 +19,6 @@
 #include "io/log.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
-#include "io/yaml_reader.hpp"
 #include "stage/charge_cases.hpp"
 #include "stage/stage.hpp"
 #include "stage/stop_signal.hpp"
