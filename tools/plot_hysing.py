@@ -55,10 +55,13 @@ def main():
         w = max(1, int(round(0.2 / np.median(np.diff(t)))))
         vm = np.convolve(d["v_c"], np.ones(w) / w, mode="same")
         vm[: w // 2] = vm[-(w // 2):] = np.nan
-        k = np.nanargmax(vm)
+        mean = "– (the run is shorter than the mean's window) | –"
+        if np.isfinite(vm).any():
+            k = np.nanargmax(vm)
+            mean = f"{vm[k]:.4f} ({t[k]:.2f}) | {100 * (vm[k] / REF['v_max'] - 1):+.1f} %"
         print(f"| {label} | {y3:.4f} | {100 * (y3 / REF['y_c3'] - 1):+.1f} % | "
               f"{d['v_c'][i]:.4f} ({t[i]:.2f}) | {100 * (d['v_c'][i] / REF['v_max'] - 1):+.1f} % | "
-              f"{vm[k]:.4f} ({t[k]:.2f}) | {100 * (vm[k] / REF['v_max'] - 1):+.1f} % | "
+              f"{mean} | "
               f"{d['circularity'][j]:.4f} ({t[j]:.2f}) | "
               f"{100 * (d['circularity'][j] / REF['c_min'] - 1):+.1f} % |")
     for x in ax:
