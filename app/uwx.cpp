@@ -132,13 +132,13 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
   }
   if (c.charge.enabled) {
     const TransitionConfig& t = c.charge.transition;
-    log_line(comm, fmt::format("  charge (line {}): {:g} kg of TNT at {:g} m depth: an explosion "
-                               "run, first the charge's shock stage (1D spherical, radius {:g} m) "
-                               "until the transition, then this bubble stage with a {} bubble of "
-                               "the sized Rmax centred at ({:g}, {:g}, {:g}) m",
-                               c.charge.line, c.charge.mass, t.depth, charge_radius(c.charge.mass),
-                               c.charge.gas, c.charge.centre[0], c.charge.centre[1],
-                               c.charge.centre[2]));
+    log_line(comm,
+             fmt::format("  charge (line {}): {:g} kg of TNT at {:g} m depth: an explosion "
+                         "run, first the charge's shock stage (1D spherical, radius {:g} m) "
+                         "until the transition, then this bubble stage with a {} bubble of "
+                         "the sized Rmax centred at ({:g}, {:g}, {:g}) m",
+                         c.charge.line, c.charge.mass, t.depth, charge_radius(c.charge.mass),
+                         c.charge.gas, c.charge.centre[0], c.charge.centre[1], c.charge.centre[2]));
     log_line(comm, fmt::format("  the charge's water (the liquid block that holds it): rho = {:g} "
                                "kg/m^3, P_atm = {:g} Pa at its top, g = {:g} m/s^2: P_ref = {:g} "
                                "Pa at the charge",
