@@ -133,8 +133,10 @@ struct ChargeConfig {
   double shock_radius = 100.0;  ///< the domain's radius in charge radii
   double shock_cfl = 0.25;
   double shock_end = 0.0;  ///< [s]; 0: shock_end_default()
-  /// 2 ms for the thesis's CASE 1 (60.2 g), scaled as W^(1/3) as the times of a charge are.
-  double shock_end_default() const { return 2.0e-3 * std::cbrt(mass / 0.0602); }
+  /// The times of a charge scale as W^(1/3): this factor against the thesis's CASE 1 (60.2 g).
+  double time_scale() const { return std::cbrt(mass / 0.0602); }
+  /// 2 ms for CASE 1, scaled.
+  double shock_end_default() const { return 2.0e-3 * time_scale(); }
   /// tolerance, k1, rmax as given; depth, P_atm, g and the water from the case (io/case_config.cpp)
   TransitionConfig transition;
   int line = 0;  ///< of the charge: key, for messages

@@ -159,6 +159,14 @@ void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   ch.shock_h_over_spacing = number(r, s, sp, "h_over_spacing");
   ch.shock_h_floor = number(r, s, sp, "h_floor");
   ch.shock_radius = number(r, s, sp, "radius");
+  // As particles.spacing's guard: an absurd shell count (a slip of a factor) is refused, not run.
+  if (static_cast<double>(ch.shock_shells) * ch.shock_radius > 2e9) {
+    const YAML::Node& cs = s;
+    const bool radius_given = cs["radius"].IsDefined();
+    r.fail(radius_given ? cs["radius"] : cs["shells"], sp + (radius_given ? ".radius" : ".shells"),
+           "gives more than 2e9 shells in the shock stage (shells x radius = " +
+               fmt_g(static_cast<double>(ch.shock_shells) * ch.shock_radius) + ")");
+  }
   ch.shock_cfl = number(r, s, sp, "cfl");
   ch.shock_end = number_or(r, s, sp, "end", ch.shock_end_default());
 }

@@ -74,7 +74,7 @@ CaseConfig shock_case(const CaseConfig& c) {
   s.t_end = q.shock_end > 0 ? q.shock_end : q.shock_end_default();
   s.cfl = q.shock_cfl;
   s.output_interval = s.t_end / 20;
-  s.diagnostics_interval = 1e-6 * std::cbrt(q.mass / 0.0602);  // times scale as W^(1/3)
+  s.diagnostics_interval = 1e-6 * q.time_scale();
   s.progress_seconds = c.progress_seconds;
   s.energy_csv = true;
   s.transition = q.transition;

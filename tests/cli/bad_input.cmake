@@ -417,6 +417,9 @@ uwx_bad_input(charge_depth_restated EDIT "    sound_speed: 20" "    sound_speed:
 uwx_bad_input(charge_shock_shells_too_few EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
   EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas\n  shock: {shells: 2}"
   EXPECT "case.yaml:27: charge.shock.shells: expected an integer in [4, 1000000], got 2")
+uwx_bad_input(charge_shock_too_many_shells EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas\n  shock: {shells: 1000000, radius: 1.0e6}"
+  EXPECT "case.yaml:27: charge.shock.radius: gives more than 2e9 shells in the shock stage")
 uwx_bad_input(charge_without_mass EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  centre: [0.5, 0.5]\n  gas: water"
   EXPECT "case.yaml:23: charge.mass: missing required key")
 uwx_bad_input(cavitation_pressure_above_the_background ARGS --set materials.water.cavitation_pressure=2339
