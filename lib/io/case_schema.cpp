@@ -767,6 +767,7 @@ const std::vector<KeySpec> kSchema{
      .dflt = kCharge.shock_radius,
      .lo = 2.0,
      .lo_open = true,
+     .also = "`shells` × `radius` ≤ 2·10⁹",
      .help = "The shock stage's domain radius, in charge radii: the reflection from its outer wall "
              "returns long after the transition."},
     {.key = "charge.shock.cfl",
