@@ -10,6 +10,7 @@
 #include "io/case_schema.hpp"
 #include "io/case_words.hpp"
 #include "io/explosion_config.hpp"
+#include "io/refinement_config.hpp"
 #include "io/schema_reads.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -532,6 +533,7 @@ CaseConfig read_case(YamlReader& r) {
   read_decomposition(r, root, c);
   read_output(r, root, c);
   read_gauges(r, root, c);
+  read_refinement(r, root, c);
   read_transition(r, root, c);
   read_charge(r, root, c);
   if (c.charge.enabled) check_cavitation_default(r, root, c);

@@ -95,6 +95,30 @@ struct FillConfig {
   int line = 0;  ///< line in the case file, for messages
 };
 
+/// A region of `refinement.regions` (adapt/refinement.hpp): particles inside it are refined to
+/// `level`, with bands of the coarser levels around it.
+struct RefineRegion {
+  FillShape shape = FillShape::block;              ///< block (box), circle (2D) or sphere (3D)
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};  ///< block [m]
+  std::array<double, 3> centre{0, 0, 0};           ///< circle/sphere [m]
+  double radius = 0.0;                             ///< circle/sphere [m]
+  int level = 1;
+  int line = 0;
+};
+
+/// Adaptive particle resolution (bubble stage; docs/input.md "Refinement"): levels of spacing
+/// dx / 2^L, a per-particle h following the particle's volume, split and merge.
+struct RefinementConfig {
+  bool enabled = false;  ///< a `refinement:` section is present
+  int max_level = 3;     ///< the deepest level (levels 0 .. max_level)
+  std::vector<RefineRegion> regions;
+  /// Split when V_i > split V_target, merge 2^D siblings when each V_k < merge V_target (0: the
+  /// defaults 2^(D/2), 2^(-D/2), the geometric middle between two levels).
+  double split = 0.0, merge = 0.0;
+  double buffer = 1.0;  ///< width of each level's band around a region, in its kernel supports
+  long every = 1;       ///< steps between refinement passes
+};
+
 /// A pressure gauge (diag/gauges.hpp): a named fixed point, one column of gauges.csv.
 struct GaugeConfig {
   std::string name;
@@ -199,6 +223,7 @@ struct CaseConfig {
   bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
   std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   TransitionConfig transition;
+  RefinementConfig refinement;
   ChargeConfig charge;  ///< bubble stage: the charge whose shock stage sizes the bubble
   bool bubble = false;  ///< write bubble.csv (gas volume, centroid, circularity; default: gas)
   /// Mirror walls that are symmetry planes of the bubble (face indices as in `walls`):

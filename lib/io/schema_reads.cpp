@@ -42,6 +42,12 @@ long integer(YamlReader& r, YAML::Node& map, const std::string& path, const std:
   return r.get_integer(static_cast<const YAML::Node&>(map), path, key, lo, hi);
 }
 
+long integer_or(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key,
+                long dflt) {
+  const KeySpec& s = spec(path, key, KeyType::integer);
+  return r.get_integer(map, path, key, static_cast<long>(s.lo), static_cast<long>(s.hi), dflt);
+}
+
 bool boolean_or(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key,
                 bool dflt) {
   (void)spec(path, key, KeyType::boolean);

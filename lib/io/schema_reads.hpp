@@ -24,6 +24,8 @@ double number_or(YamlReader& r, YAML::Node& map, const std::string& path, const 
 double number_alt(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key,
                   bool alt);
 long integer(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key);
+long integer_or(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key,
+                long dflt);
 bool boolean(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key);
 bool boolean_or(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key,
                 bool dflt);

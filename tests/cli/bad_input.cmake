@@ -393,6 +393,22 @@ uwx_bad_input(gauge_bad_name EDIT "  interval: 0.005" "  interval: 0.005\ngauges
   EXPECT "gauges[0].name: \"a,b\" is not a column name")
 uwx_bad_input(gauge_unknown_key EDIT "  interval: 0.005" "  interval: 0.005\ngauges:\n  - {name: g, x: [0.5, 0.5], field: pressure}"
   EXPECT "gauges[0].field")
+uwx_bad_input(refinement_level_out_of_range EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  max_level: 9"
+  EXPECT "case.yaml:23: refinement.max_level")
+uwx_bad_input(refinement_region_deeper_than_max EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  max_level: 2\n  regions:\n    - {lo: [0.1, 0.1], hi: [0.4, 0.4], level: 3}"
+  EXPECT "case.yaml:25: refinement.regions[0].level: is deeper than refinement.max_level (2)")
+uwx_bad_input(refinement_region_outside_domain EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  regions:\n    - {lo: [0.1, 0.1], hi: [0.4, 1.4]}"
+  EXPECT "case.yaml:24: refinement.regions[0].hi: is outside the domain along y")
+uwx_bad_input(refinement_sphere_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  regions:\n    - {shape: circle, centre: [1.5, 0.5], radius: 0.2}"
+  EXPECT "case.yaml:24: refinement.regions[0].centre: is outside the domain along x")
+uwx_bad_input(refinement_split_not_above_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  split: 0.8"
+  EXPECT "case.yaml:23: refinement.split")
+uwx_bad_input(refinement_merge_not_below_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  merge: 1.5"
+  EXPECT "case.yaml:23: refinement.merge")
+uwx_bad_input(refinement_merge_against_split EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  split: 1.5\n  merge: 0.45"
+  EXPECT "refinement.merge: 2^D x refinement.merge (1.8) exceeds refinement.split (1.5)")
+uwx_bad_input(refinement_in_the_shock_stage EDIT "dimension: 2" "dimension: 2\nstage: shock" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  max_level: 2"
+  EXPECT "refinement: is for the bubble stage")
 uwx_bad_input(transition_in_the_bubble_stage EDIT "  interval: 0.005" "  interval: 0.005\ntransition:\n  depth: 3.5"
   EXPECT "case.yaml:23: transition: the transition criterion needs stage: shock and dimension: 3")
 uwx_bad_input(geometry_needs_a_1d_shock_case EDIT "  hi: [1.0, 1.0]" "  hi: [1.0, 1.0]\n  geometry: spherical"
