@@ -356,6 +356,7 @@ int main(int argc, char** argv) {
                                "{:.3e} particle-steps/s, {:.3e} neighbour visits/s",
                                s.particles, s.steps, s.t_end, s.wall_seconds,
                                s.particle_steps_per_second, s.neighbour_visits_per_second));
+    if (!s.refinement.empty()) log_line(comm, "uwx: refinement: " + s.refinement);
     log_line(comm, "uwx: open in ParaView: " + s.xmf_path);
     log_line(comm, "uwx: to continue: --restart " + s.checkpoint);
   } catch (const ConfigError& e) {  // cli::UsageError included

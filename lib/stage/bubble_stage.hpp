@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "adapt/refine_pass.hpp"
+#include "adapt/refinement.hpp"
 #include "bc/mirror_walls.hpp"
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
@@ -18,7 +20,9 @@
 #include "io/hdf5_writer.hpp"
 #include "kernel/kernel.hpp"
 #include "nbr/cell_list.hpp"
+#include "nbr/level_cells.hpp"
 #include "nbr/neighbour_list.hpp"
+#include "phys/symmetric_kernel.hpp"
 #include "stage/stage_common.hpp"
 #include "stage/stage_core.hpp"
 #include "time/dt_control.hpp"
@@ -49,14 +53,20 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   /// C_i = sum_gas V_j W_ij / sum_j V_j W_ij of the last evaluation's state (a contour C = 0.5
   /// in ParaView is the bubble surface; docs/input.md "Output files").
   ExtraFields output_fields() const;
-  /// The registry's on-request fields this stage writes: none (h, e are constant here).
-  static std::vector<std::string> requested_outputs() { return {}; }
+  /// The registry's on-request fields this stage writes: h where it varies (refinement).
+  std::vector<std::string> requested_outputs() const {
+    return variable_ ? std::vector<std::string>{"smoothing_length"} : std::vector<std::string>{};
+  }
 
   /// Colour gradient grad C of the owned particles (surface tension on; C = 1 in the gas).
   const std::vector<Vec<D>>& colour_gradient() const { return grad_c_; }
   /// Owned liquid particles whose pressure the cavitation cut-off set at the last evaluation.
   std::uint64_t cavitating_count() const { return cavitating_; }
   double h() const { return h_; }
+  /// Refinement on: each particle has its own h (below), and particles split and merge.
+  bool variable_h() const { return variable_; }
+  /// Splits, merges and their kinetic-energy change since the start (this run or restart).
+  const adapt::RefineCounts& refinement_counts() const { return refined_; }
   /// Estimate of the first time step (for --check), from the reference sound speeds.
   static DtLimits initial_dt_estimate(const CaseConfig& cfg);
 
@@ -70,6 +80,7 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   using Core::drho_;
   using Core::eval_t_;
   using Core::gravity_;
+  using Core::n_global_;
   using Core::ps_;
 
   /// fill entry f (a sphere, liquid_pressure: rayleigh): the liquid around it starts in the
@@ -78,14 +89,26 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   void add_rayleigh_pressure(const FillConfig& f, const std::vector<std::size_t>& block,
                              const std::vector<Vec<D>>& tops, const SetState& set_state);
   // The stage's hooks (stage/stage_core.hpp); the pair passes are flattened (for_each_owned).
+  double lattice_volume() const;  ///< volume of a level-0 particle at rest
+  void refine();                  ///< refinement on: split and merge (adapt/refine_pass.hpp)
+  void save_step_start() { advances_ = 0; }
+  void advance_extra(double frac_dt);  ///< refinement on: the shift after the corrector
+  void prepare_evaluation();           ///< refinement on: h from the volume, the support follows it
   [[gnu::flatten]] void density_pass();
+  template <bool Variable>
+  [[gnu::flatten]] void summation_pass();  ///< sigma_i, V_i, rho_i and the neighbour list
   void eos_pass();  ///< p and c of the owned particles from their density, with the cut-off
   void force_pass();
   DtLimits compute_dt() const;
 
-  template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
+  template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension, bool Variable>
   [[gnu::flatten]] void force_pass_impl();
+  template <bool Variable>
   [[gnu::flatten]] void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
+  /// The new particles of one lattice site of a block (refinement: the site's descendants at
+  /// the level its place asks for, each with the state of its own position).
+  template <class Add>
+  void add_site(const Vec<D>& x, std::uint64_t id, double dx, double volume, const Add& add);
 
   double h_, eps2h2_;
   Kernel kernel_;
@@ -99,6 +122,23 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   std::vector<Vec<D>> grad_c_;    ///< colour gradient of the owned particles
   std::vector<Vec<D>> normal_;    ///< unit interface normal (zero: none), owned + ghosts
   std::uint64_t cavitating_ = 0;  ///< owned particles cut off at the last evaluation
+
+  // Refinement (variable h): h_i = kappa V_i^(1/D), the pairs with h_ij
+  // (phys/symmetric_kernel.hpp).
+  bool variable_;
+  SymmetricKernel<D, Kernel> vkernel_;
+  double kappa_ = 0.0;
+  double h_min_ = 0.0;  ///< smallest h of the last evaluation (all ranks)
+  std::array<double, LevelCells<D>::kBands> band_h_{};
+  LevelCells<D> lcells_;
+  adapt::RefineRule<D> rule_;
+  adapt::RefineCounts refined_;
+  std::vector<Vec<D>> x_eval_;  ///< owned positions of the last evaluation (output fields)
+  std::vector<Vec<D>> shift_;   ///< the shift of the mixed-level particles (force_pass_impl)
+  /// Shift coefficient per step: 0.05 and 0.3 leave more noise in a tank at rest, 0 lets the
+  /// level interface come apart.
+  static constexpr double kShift = 0.02;
+  int advances_ = 0;
 };
 
 // The skeleton of each solver is instantiated once, in bubble_stage_<D>d.cpp.

@@ -1,9 +1,12 @@
 #pragma once
 // The definitions of BubbleStage (stage/bubble_stage.hpp), included by bubble_stage_<D>d.cpp, which
 // instantiate them for one dimension each (they compile in parallel).
+#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "core/dispatch.hpp"
@@ -33,23 +36,36 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
       eps2h2_(cfg.av_epsilon * cfg.av_epsilon * cfg.h() * cfg.h()),
       kernel_(cfg.h()),
       multiphase_(cfg.multiphase()),
-      sigma_(cfg.surface_tension) {
+      sigma_(cfg.surface_tension),
+      variable_(cfg.refinement.enabled) {
   for (const auto& m : cfg.materials) {
     eos_.push_back(m.eos_model());
     p_cut_.push_back(m.cavitation_pressure);
     eta_.push_back(m.dynamic_viscosity);
   }
+  if (variable_) {
+    // h_i = kappa V_i^(1/D): a level-0 particle at rest has h_0, a particle of level L h_0/2^L.
+    const double v0 = lattice_volume();
+    kappa_ = h_ / (D == 2 ? std::sqrt(v0) : std::cbrt(v0));
+    rule_ = {&cfg_.refinement, v0, cfg_.spacing, Kernel::support * h_};
+  }
+}
+
+template <int D, class Kernel>
+double BubbleStage<D, Kernel>::lattice_volume() const {
+  // Summation density: the volume 1/sigma of a lattice particle, so that the first density pass
+  // returns the EOS density of the initial pressure (kernel/lattice_sum.hpp).
+  if (cfg_.density == DensityModel::summation)
+    return 1.0 / lattice_number_density<D>(kernel_, cfg_.spacing);
+  double v = 1.0;
+  for (int d = 0; d < D; ++d) v *= cfg_.spacing;
+  return v;
 }
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::init_particles() {
   const double dx = cfg_.spacing;
-  double cell_volume = 1.0;
-  for (int d = 0; d < D; ++d) cell_volume *= dx;
-  // Summation density: the volume 1/sigma of a lattice particle, so that the first density pass
-  // returns the EOS density of the initial pressure (kernel/lattice_sum.hpp).
-  if (cfg_.density == DensityModel::summation)
-    cell_volume = 1.0 / lattice_number_density<D>(kernel_, dx);
+  const double cell_volume = lattice_volume();
   std::uint64_t next_id = 0;
   // Per particle: the fill block it was made by, and the block's highest corner against gravity.
   std::vector<std::size_t> block;
@@ -58,7 +74,7 @@ void BubbleStage<D, Kernel>::init_particles() {
     const Eos& eos = eos_[mat];
     ps_.p[i] = p_h + reference_state_pressure(eos);
     ps_.rho[i] = density_at(eos, ps_.p[i]);
-    ps_.m[i] = ps_.rho[i] * cell_volume;
+    ps_.m[i] = ps_.rho[i] * ps_.vol[i];
     ps_.c[i] = evaluate_eos(eos, ps_.rho[i], 0.0).c;
     ps_.phase[i] = static_cast<std::uint8_t>(
         cfg_.materials[mat].phase == MaterialPhase::gas ? Phase::gas : Phase::water);
@@ -98,24 +114,87 @@ void BubbleStage<D, Kernel>::init_particles() {
       if (gravity_[d] < 0) top[d] = f.hi[d];
     tops[b] = top;
     const double rho0 = reference_density(eos_[f.material_index]);
-    for_each_lattice_site<D>(f, dx, [&](const Vec<D>& x) {
-      const double p_h =
-          f.initial_pressure == InitialPressure::hydrostatic ? rho0 * gravity_.dot(x - top) : 0.0;
-      const std::size_t i = ps_.size();
-      ps_.resize(i + 1);
-      block.push_back(b);
-      ps_.x[i] = x;
-      set_state(i, f.material_index, p_h);
-      ps_.vol[i] = cell_volume;
-      ps_.h[i] = h_;
-      ps_.id[i] = next_id;
-      ps_.key[i] = next_id * 32;
-      ++next_id;
+    for_each_lattice_site<D>(f, dx, [&](const Vec<D>& site) {
+      add_site(site, next_id++, dx, cell_volume, [&](const Vec<D>& x, std::uint64_t id, int level) {
+        const double p_h =
+            f.initial_pressure == InitialPressure::hydrostatic ? rho0 * gravity_.dot(x - top) : 0.0;
+        const std::size_t i = ps_.size();
+        ps_.resize(i + 1);
+        block.push_back(b);
+        ps_.x[i] = x;
+        ps_.vol[i] = std::ldexp(cell_volume, -D * level);  // a power of two: exact
+        set_state(i, f.material_index, p_h);
+        ps_.h[i] = std::ldexp(h_, -level);
+        ps_.id[i] = id;
+        ps_.key[i] = id * 32;
+      });
     });
+    if (next_id > adapt::kMaxRoot) throw std::runtime_error("more than 2^32 lattice sites");
   }
   // Every rank made every site; rank 0's copy cuts the domain (equal weights), then each rank
   // keeps the sites in its own box.
   this->keep_own_sites();
+}
+
+template <int D, class Kernel>
+template <class Add>
+void BubbleStage<D, Kernel>::add_site(const Vec<D>& x, std::uint64_t id, double dx, double volume,
+                                      const Add& add) {
+  // The site's descendants at the level its place asks for (adapt/refinement.hpp), each where a
+  // split would put it: the lattice of the level, with the state of its own position.
+  const int level = variable_ ? rule_.target_level(x, 0.0) : 0;
+  if (level == 0 || !(volume > cfg_.refinement.split * rule_.level_volume(level))) {
+    add(x, id, adapt::level_of(id));
+    return;
+  }
+  for (unsigned k = 0; k < adapt::kChildren<D>; ++k)
+    add_site(adapt::child_position<D>(x, dx, k), adapt::child_id(id, k), 0.5 * dx,
+             std::ldexp(volume, -D), add);
+}
+
+template <int D, class Kernel>
+void BubbleStage<D, Kernel>::refine() {
+  if (!variable_ || this->step_ % cfg_.refinement.every != 0) return;
+  const adapt::RefineCounts c = adapt::refine_particles<D>(ps_, decomp_, rule_, comm_);
+  this->counters_.wall_putbacks += this->walls_.enforce(ps_);  // children by a wall
+  refined_.splits += c.splits;
+  refined_.merges += c.merges;
+  refined_.merge_dke += c.merge_dke;
+  n_global_ += (c.splits - c.merges) * (adapt::kChildren<D> - 1);
+  if (c.splits + c.merges > 0) this->next_dt_ = 0.0;  // position Verlet: dt from the new set
+}
+
+template <int D, class Kernel>
+void BubbleStage<D, Kernel>::advance_extra(double) {
+  if (!variable_ || ++advances_ != 2) return;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) ps_.x[i] += shift_[i];
+}
+
+template <int D, class Kernel>
+void BubbleStage<D, Kernel>::prepare_evaluation() {
+  if (!variable_) return;
+  // h_i = kappa (m_i/rho_i)^(1/D), from the last evaluation's volume (thesis eq. 2.24 gives
+  // V = 1/sigma; continuity: V = m/rho now), as the shock stage's h follows rho.
+  double local[2] = {0.0, 0.0};  // max h, max 1/h
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    ps_.h[i] = smoothing_length<D>(kappa_, ps_.m[i], ps_.rho[i]);
+    local[0] = std::max(local[0], ps_.h[i]);
+    local[1] = std::max(local[1], 1.0 / ps_.h[i]);
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  const double h_max = global[0];
+  h_min_ = 1.0 / global[1];
+  std::array<double, LevelCells<D>::kBands> band{};
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    double& b = band[LevelCells<D>::band_of(ps_.h[i], h_max)];
+    b = std::max(b, ps_.h[i]);
+  }
+  MPI_Allreduce(band.data(), band_h_.data(), LevelCells<D>::kBands, MPI_DOUBLE, MPI_MAX, comm_);
+  // The largest support K max h_ij = K max h; the halo adds the farthest a particle moves in a
+  // step (dt |u_i| <= cfl h_i).
+  const double support = Kernel::support * h_max;
+  this->set_support(support, support + cfg_.cfl * h_max);
 }
 
 template <int D, class Kernel>
@@ -176,23 +255,54 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::density_pass() {
   const std::size_t n = ps_.n_owned;
+  if (variable_)
+    lcells_.build(ps_.x, ps_.key, ps_.h, ps_.size(), this->grid_box_, Kernel::support, band_h_);
   if (cfg_.density == DensityModel::continuity) {
+    if (variable_) x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
     for (std::size_t i = 0; i < n; ++i) ps_.vol[i] = ps_.m[i] / ps_.rho[i];
     return;
   }
+  if (variable_)
+    summation_pass<true>();
+  else
+    summation_pass<false>();
+}
+
+template <int D, class Kernel>
+template <bool Variable>
+void BubbleStage<D, Kernel>::summation_pass() {
   // Hu & Adams (2006) number density: sigma_i = sum_j W_ij, V_i = 1/sigma_i (thesis 2.22-2.24).
   // The neighbours found here are kept for the passes after it (nbr/neighbour_list.hpp).
-  const double r2max = kernel_.radius2;
+  // Variable (refinement): W_ij = W(r_ij, h_ij), and each neighbour counted by its level's
+  // volume relative to i's, 2^(D (L_i - L_j)) (exact), so that sigma_i stays 1/V_i across a
+  // level interface (a coarse neighbour holds 2^D fine particles' volume).
+  const std::size_t n = ps_.n_owned;
+  [[maybe_unused]] const double r2max = kernel_.radius2;
+  [[maybe_unused]] std::array<double, 2 * adapt::kMaxLevel + 1> weight;
+  if constexpr (Variable) {
+    for (int d = -adapt::kMaxLevel; d <= adapt::kMaxLevel; ++d)
+      weight[d + adapt::kMaxLevel] = std::ldexp(1.0, D * d);
+    x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
+  }
   nbrs_.reset(n);
   this->for_each_owned([&](std::uint32_t i) {
+    [[maybe_unused]] const double hi = ps_.h[i];
+    [[maybe_unused]] const int li = adapt::level_of(ps_.id[i]) + adapt::kMaxLevel;
     double sigma = 0.0;
     std::uint64_t visits = 0;
     nbrs_.begin(i);
-    cells_.for_each_neighbour(ps_.x[i], r2max, [&](std::uint32_t j, const Vec<D>&, double r2) {
-      sigma += kernel_.w_r2(r2);
+    const auto term = [&](std::uint32_t j, const Vec<D>&, double r2) {
+      if constexpr (Variable)
+        sigma += weight[li - adapt::level_of(ps_.id[j])] * vkernel_.w(r2, 0.5 * (hi + ps_.h[j]));
+      else
+        sigma += kernel_.w_r2(r2);
       nbrs_.add(j);
       ++visits;
-    });
+    };
+    if constexpr (Variable)
+      lcells_.for_each_neighbour(ps_.x[i], hi, term);
+    else
+      cells_.for_each_neighbour(ps_.x[i], r2max, term);
     nbrs_.end(i);
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
@@ -201,51 +311,79 @@ void BubbleStage<D, Kernel>::density_pass() {
 }
 
 template <int D, class Kernel>
+template <bool Variable>
 void BubbleStage<D, Kernel>::colour_gradient_pass() {
-  // Adami et al. 2010 eqs. 9 and 13 (phys/surface_tension.hpp); C = 1 in the gas.
+  // Adami et al. 2010 eqs. 9 and 13 (phys/surface_tension.hpp); C = 1 in the gas. Variable h:
+  // h_ij, and 2 V_i V_j for V_i^2 + V_j^2 (the same for equal volumes; see force_pass_impl).
   const std::size_t n = ps_.n_owned;
-  const double threshold = 0.01 / h_;
   grad_c_.assign(n, Vec<D>::Zero());
   normal_.assign(ps_.size(), Vec<D>::Zero());
   this->for_each_owned([&](std::uint32_t i) {
     const std::uint8_t ph_i = ps_.phase[i];
     const double ci = ph_i == static_cast<std::uint8_t>(Phase::gas) ? 1.0 : 0.0;
-    const double vol_i2 = ps_.vol[i] * ps_.vol[i], rho_i = ps_.rho[i];
+    const double vol_i = ps_.vol[i], vol_i2 = vol_i * vol_i, rho_i = ps_.rho[i];
+    const double hi = ps_.h[i];
     Vec<D> g = Vec<D>::Zero();
     std::uint64_t visits = 0;
     nbrs_.for_each(i, ps_.x, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       ++visits;
       if (ps_.phase[j] == ph_i) return;  // Ctilde_ij - C_i = 0
-      g += colour_gradient_term<D>(ci, 1.0 - ci, rho_i, ps_.rho[j],
-                                   vol_i2 + ps_.vol[j] * ps_.vol[j], kernel_.fac_r2(r2), xij);
+      if constexpr (Variable)
+        g += colour_gradient_term<D>(ci, 1.0 - ci, rho_i, ps_.rho[j], 2.0 * vol_i * ps_.vol[j],
+                                     vkernel_.fac(r2, 0.5 * (hi + ps_.h[j])), xij);
+      else
+        g += colour_gradient_term<D>(ci, 1.0 - ci, rho_i, ps_.rho[j],
+                                     vol_i2 + ps_.vol[j] * ps_.vol[j], kernel_.fac_r2(r2), xij);
     });
     grad_c_[i] = g / ps_.vol[i];
     const double norm = grad_c_[i].norm();
-    if (norm > threshold) normal_[i] = grad_c_[i] / norm;
+    if (norm > 0.01 / (Variable ? hi : h_)) normal_[i] = grad_c_[i] / norm;
     return visits;
   });
 }
 
 template <int D, class Kernel>
-template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>
+template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension, bool Variable>
 void BubbleStage<D, Kernel>::force_pass_impl() {
+  // Variable (refinement): W_ij = W(r_ij, h_ij), h_ij = (h_i + h_j)/2 (Monaghan 1992), and the
+  // volume products V_i V_j of Colagrossi & Landrini (2003) for the V_i^2, V_j^2 of Hu & Adams:
+  //   m_i dv_i/dt = - sum_j (p_i + p_j) V_i V_j grad_i W_ij,
+  // the Hu-Adams form where V_i = V_j, pairwise antisymmetric (momentum is conserved), which
+  // weighs a coarse neighbour's pressure as a fine one's (the V^2 form weighs it 2^D too much).
+  // A particle with a neighbour of another level sits where its neighbourhood is not symmetric:
+  // g_i = sum_j V_j grad W_ij != 0 (the lattice's quadrature of the kernel jumps with the spacing
+  // and h), and the form above turns it into a force 2 p_i V_i g_i, a large one under a large
+  // pressure (a tank at rest with a refined band: 2 g at the level interfaces). There the force
+  // is -V_i grad p_i with the consistent gradient
+  //   grad p_i = B_i^-1 sum_j V_j (p_j - p_i) grad_i W_ij,  B_i = sum_j V_j grad_i W_ij (x) x_ji
+  // (Bonet & Lok 1999's correction, exact for a linear p), and the particle is shifted down its
+  // concentration gradient,
+  // dx_i = -kShift h_i^2 g_i after each step (Lind et al. 2012), which keeps the level
+  // interface ordered (the consistent gradient has no repulsion of its own: without the shift
+  // the interface particles interpenetrate within 0.1 s). Where a free surface cuts the support
+  // (det B_i <= 1/2) the pressure, and so the error of the antisymmetric form, is small, and
+  // the consistent one, which does not hold a free surface together, is not used.
+  // docs/theory.md "Adaptive resolution".
   const double p_momentum = cfg_.momentum_reference_pressure;  // 0: the thesis's form
   const std::size_t n = ps_.n_owned;
   [[maybe_unused]] const double r2max = kernel_.radius2;
   const double h = h_, eps2h2 = eps2h2_;
+  [[maybe_unused]] const double eps2 = cfg_.av_epsilon * cfg_.av_epsilon;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
   const double isf = cfg_.interface_sharpness, sigma = sigma_;
   acc_.resize(n);
   drho_.resize(n);
+  if constexpr (Variable) shift_.resize(n);
   const auto& x = ps_.x;
   const auto& v = ps_.v;
   this->for_each_owned_costed(
       [&](std::uint32_t i) {
         std::uint64_t visits = 0;
         const Vec<D> vi = v[i];
-        const double vol_i2 = ps_.vol[i] * ps_.vol[i];
+        const double vol_i = ps_.vol[i], vol_i2 = vol_i * vol_i;
         const double pv_i = (ps_.p[i] - p_momentum) * vol_i2;  // background: docs/theory.md
         const double eta_i = eta_[ps_.mat[i]], rho_i = ps_.rho[i], c_i = ps_.c[i];
+        [[maybe_unused]] const double p_i = ps_.p[i] - p_momentum, hi = ps_.h[i];
         Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure and Hu-Adams viscosity
         Vec<D> av = Vec<D>::Zero();     // dv_i/dt from Monaghan viscosity
         double div = 0.0;
@@ -253,35 +391,68 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
         [[maybe_unused]] const double abs_pv_i = std::abs(ps_.p[i]) * vol_i2;
         [[maybe_unused]] double kappa_num = 0.0, kappa_den = 0.0;
         [[maybe_unused]] const bool has_normal = SurfaceTension && normal_[i].squaredNorm() > 0;
+        [[maybe_unused]] Vec<D> fp = Vec<D>::Zero();   // the pair pressure forces
+        [[maybe_unused]] Vec<D> g_i = Vec<D>::Zero();  // sum_j V_j grad W_ij
+        [[maybe_unused]] Vec<D> s_i = Vec<D>::Zero();  // sum_j V_j (p_j - p_i) grad W_ij
+        [[maybe_unused]] Eigen::Matrix<double, D, D> b_i =
+            Eigen::Matrix<double, D, D>::Zero();  // sum_j V_j grad W_ij (x) x_ji
+        [[maybe_unused]] bool mixed = false;      // a neighbour of another level
+        [[maybe_unused]] const std::uint64_t level_i = ps_.id[i] >> adapt::kLevelShift;
         const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
           ++visits;
-          const double fac = kernel_.fac_r2(r2);
-          const double vol_j2 = ps_.vol[j] * ps_.vol[j];
-          force += hu_adams_pressure_force<D>(pv_i, (ps_.p[j] - p_momentum) * vol_j2, fac, xij);
+          [[maybe_unused]] const double hij = Variable ? 0.5 * (hi + ps_.h[j]) : h;
+          const double fac = Variable ? vkernel_.fac(r2, hij) : kernel_.fac_r2(r2);
           const Vec<D> vij = vi - v[j];
+          double vv_i, vv_j;  // the volume factors of i's and j's terms
+          if constexpr (Variable) {
+            vv_i = vv_j = vol_i * ps_.vol[j];
+            fp += hu_adams_pressure_force<D>(p_i * vv_i, (ps_.p[j] - p_momentum) * vv_j, fac, xij);
+            const double vf = ps_.vol[j] * fac;
+            g_i += vf * xij;
+            s_i += (vf * (ps_.p[j] - ps_.p[i])) * xij;
+            b_i -= vf * (xij * xij.transpose());
+            mixed = mixed || (ps_.id[j] >> adapt::kLevelShift) != level_i;
+          } else {
+            vv_i = vol_i2;
+            vv_j = ps_.vol[j] * ps_.vol[j];
+            force += hu_adams_pressure_force<D>(pv_i, (ps_.p[j] - p_momentum) * vv_j, fac, xij);
+          }
           if constexpr (VM == ViscosityModel::hu_adams)
-            force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vol_i2, vol_j2, fac, r2,
-                                               eps2h2, vij);
+            force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vv_i, vv_j, fac, r2,
+                                               Variable ? eps2 * hij * hij : eps2h2, vij);
           if constexpr (VM == ViscosityModel::monaghan) {
-            const double pi = monaghan_pi(vij.dot(xij), r2, h, eps2h2, 0.5 * (c_i + ps_.c[j]),
-                                          0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+            const double pi =
+                monaghan_pi(vij.dot(xij), r2, hij, Variable ? eps2 * hij * hij : eps2h2,
+                            0.5 * (c_i + ps_.c[j]), 0.5 * (rho_i + ps_.rho[j]), alpha, beta);
             av -= (ps_.m[j] * pi * fac) * xij;
           }
           if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
           if constexpr (Interface)
             if (ps_.phase[j] != ph_i)
-              force += interface_sharpness_force<D>(isf, abs_pv_i, std::abs(ps_.p[j]) * vol_j2, fac,
-                                                    xij);
+              force +=
+                  interface_sharpness_force<D>(isf, Variable ? std::abs(ps_.p[i]) * vv_i : abs_pv_i,
+                                               std::abs(ps_.p[j]) * vv_j, fac, xij);
           if constexpr (SurfaceTension)
             if (has_normal && normal_[j].squaredNorm() > 0)
               curvature_terms<D>(normal_[i], normal_[j], ps_.vol[j], fac, r2, xij, kappa_num,
                                  kappa_den);
         };
         // The summation density's pass has found the neighbours; the continuity density has none.
-        if constexpr (Continuity)
+        if constexpr (Continuity && Variable)
+          lcells_.for_each_neighbour(x[i], hi, pair);
+        else if constexpr (Continuity)
           cells_.for_each_neighbour(x[i], r2max, pair);
         else
           nbrs_.for_each(i, x, pair);
+        if constexpr (Variable) {
+          // A full neighbourhood (not a free surface): the corrected gradient and the shift.
+          const bool full = b_i.determinant() > 0.5;
+          if (mixed && full)  // the consistent gradient, first-order exact
+            force -= vol_i * Vec<D>(b_i.inverse() * s_i);
+          else
+            force += fp;
+          shift_[i] = mixed && full ? Vec<D>(-kShift * hi * hi * g_i) : Vec<D>::Zero();
+        }
         if constexpr (SurfaceTension)
           if (kappa_den > 0) {
             const double kappa = D * kappa_num / kappa_den;      // Adami et al. 2010 eq. 14
@@ -297,19 +468,25 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::force_pass() {
   if (sigma_ > 0) {  // the normals of the curvature: Adami et al. 2010
-    colour_gradient_pass();
+    if (variable_)
+      colour_gradient_pass<true>();
+    else
+      colour_gradient_pass<false>();
     decomp_.halo().refresh_field(normal_, comm_);
     this->walls_.refresh_vectors(normal_, this->ghost_src_, this->ghost_axes_);
   }
   // One phase: the continuity density or the summation's; a liquid and a gas (summation
-  // density, see the config): the interface force, with surface tension or without.
+  // density, see the config): the interface force, with surface tension or without. Variable h
+  // (refinement) in 2D and 3D only.
   const bool cont = cfg_.density == DensityModel::continuity;
   dispatch(
-      [&]<ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension>() {
-        if constexpr (!(Continuity && Interface) && (Interface || !SurfaceTension))
-          force_pass_impl<VM, Continuity, Interface, SurfaceTension>();
+      [&]<ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension,
+          bool Variable>() {
+        if constexpr (!(Continuity && Interface) && (Interface || !SurfaceTension) &&
+                      !(Variable && D == 1))
+          force_pass_impl<VM, Continuity, Interface, SurfaceTension, Variable>();
       },
-      cfg_.viscosity, !multiphase_ && cont, multiphase_, multiphase_ && sigma_ > 0);
+      cfg_.viscosity, !multiphase_ && cont, multiphase_, multiphase_ && sigma_ > 0, variable_);
 }
 
 template <int D, class Kernel>
@@ -327,9 +504,14 @@ void BubbleStage<D, Kernel>::eos_pass() {
 
 template <int D, class Kernel>
 GaugeReading BubbleStage<D, Kernel>::read_pressure(const std::vector<GaugePoint>& gauges) const {
+  const auto owner = [this](const Vec<D>& x) { return decomp_.owner(x); };
+  if (variable_)  // each particle's own kernel W(r, h_j), within the largest support
+    return {eval_t_,
+            read_gauges<D>(
+                gauges, cells_, this->support_ * this->support_, ps_.vol, ps_.p, owner,
+                [this](std::uint32_t j, double r2) { return vkernel_.w(r2, ps_.h[j]); }, comm_)};
   return {eval_t_, read_gauges<D>(
-                       gauges, cells_, kernel_.radius2, ps_.vol, ps_.p,
-                       [this](const Vec<D>& x) { return decomp_.owner(x); },
+                       gauges, cells_, kernel_.radius2, ps_.vol, ps_.p, owner,
                        [this](std::uint32_t, double r2) { return kernel_.w_r2(r2); }, comm_)};
 }
 
@@ -347,12 +529,28 @@ DtLimits BubbleStage<D, Kernel>::compute_dt() const {
   for (std::size_t m = 0; m < eos_.size(); ++m)
     nu_max = std::max(nu_max, eta_[m] / reference_density(eos_[m]));
   if (cfg_.viscosity != ViscosityModel::hu_adams) nu_max = 0;
-  DtLimits l = stable_dt(h_, global[0], global[1], global[2], nu_max,
-                         DtFactors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor});
+  const DtFactors factors{cfg_.viscous_factor, cfg_.cfl, cfg_.force_factor};
+  DtLimits l = stable_dt(h_, global[0], global[1], global[2], nu_max, factors);
+  if (variable_) {
+    // Each particle's own h (thesis eq. 2.36 per particle): the smallest limit of any.
+    double lim[3] = {l.viscous, l.acoustic, l.force};
+    for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+      const DtLimits li =
+          stable_dt(ps_.h[i], ps_.c[i], ps_.v[i].norm(), acc_[i].norm(), nu_max, factors);
+      lim[0] = std::min(lim[0], li.viscous);
+      lim[1] = std::min(lim[1], li.acoustic);
+      lim[2] = std::min(lim[2], li.force);
+    }
+    double all[3];
+    MPI_Allreduce(lim, all, 3, MPI_DOUBLE, MPI_MIN, comm_);
+    l.viscous = all[0];
+    l.acoustic = all[1];
+    l.force = all[2];
+  }
   if (sigma_ > 0) {
     double rho_min = reference_density(eos_[0]);
     for (const Eos& e : eos_) rho_min = std::min(rho_min, reference_density(e));
-    l.capillary = capillary_dt(h_, rho_min, sigma_);
+    l.capillary = capillary_dt(variable_ ? h_min_ : h_, rho_min, sigma_);
   }
   return l;
 }
@@ -377,7 +575,30 @@ DtLimits BubbleStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
 template <int D, class Kernel>
 ExtraFields BubbleStage<D, Kernel>::output_fields() const {
   ExtraFields f;
+  if (variable_) {
+    std::vector<double> level(ps_.n_owned);
+    for (std::size_t i = 0; i < ps_.n_owned; ++i) level[i] = adapt::level_of(ps_.id[i]);
+    f.emplace_back("level", std::move(level));
+  }
   if (!cfg_.has_gas()) return f;
+  if (variable_) {
+    // The positions of the last evaluation, each neighbour with W(r, h_ij).
+    const std::size_t n = std::min(ps_.n_owned, x_eval_.size());
+    const auto gas = static_cast<std::uint8_t>(Phase::gas);
+    std::vector<double> frac(ps_.n_owned, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      double all = 0.0, in_gas = 0.0;
+      const double hi = ps_.h[i];
+      lcells_.for_each_neighbour(x_eval_[i], hi, [&](std::uint32_t j, const Vec<D>&, double r2) {
+        const double w = ps_.vol[j] * vkernel_.w(r2, 0.5 * (hi + ps_.h[j]));
+        all += w;
+        if (ps_.phase[j] == gas) in_gas += w;
+      });
+      frac[i] = all > 0.0 ? in_gas / all : 0.0;
+    }
+    f.emplace_back("gas_fraction", std::move(frac));
+    return f;
+  }
   // The positions the cell list binned at the last evaluation, for owned and ghost particles
   // alike: the same neighbours and bits on any number of ranks.
   const std::size_t n = ps_.n_owned;

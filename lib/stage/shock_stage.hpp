@@ -70,7 +70,7 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   /// Output fields besides those every stage writes: none computed here.
   ExtraFields output_fields() const { return {}; }
   /// The registry's on-request fields this stage writes: what it evolves per particle.
-  static std::vector<std::string> requested_outputs() {
+  std::vector<std::string> requested_outputs() const {
     return {"internal_energy", "smoothing_length", "sound_speed", "material"};
   }
 

@@ -222,6 +222,7 @@ RunSummary summarise(const Stage& stage, long first_step, double wall_seconds,
   MPI_Allreduce(visits, total_visits, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
   s.neighbour_visits = total_visits[0];
   s.neighbour_visits_per_second = total_visits[1] / wall;
+  s.refinement = stage.refinement_summary();
   s.transition = stage.transition();
   unsigned long long counts[3] = {stage.counters().wall_putbacks, stage.counters().migrated, 0};
   unsigned long long totals[3] = {0, 0, 0};

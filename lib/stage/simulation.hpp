@@ -39,6 +39,7 @@ struct RunSummary {
   std::uint64_t neighbour_visits = 0;
   std::string xmf_path;
   std::string checkpoint;          ///< the last checkpoint written (or restarted from)
+  std::string refinement;          ///< refinement on: its splits and merges, in words
   bool stopped_by_signal = false;  ///< SIGTERM/SIGUSR1: checkpointed and stopped before the end
   /// The transition, if it fired (shock stage with transition:, or an explosion run).
   std::optional<bubble::BubbleSizing> transition;

@@ -56,6 +56,9 @@ class Stage {
   virtual const char* label() const = 0;  ///< the progress line's tag
   /// Bytes a halo ghost costs per evaluation: the particle, then the refresh of its fields.
   virtual double halo_bytes_per_ghost() const = 0;
+  /// Refinement on: the splits, merges and the merges' kinetic-energy change of this
+  /// invocation, in words ("" otherwise).
+  virtual std::string refinement_summary() const { return {}; }
 };
 
 /// The solver of the case (cfg.stage, cfg.dimension, cfg.kernel).

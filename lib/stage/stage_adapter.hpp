@@ -2,6 +2,7 @@
 // StageAdapter<D, S>: a solver S (BubbleStage, ShockStage) of dimension D behind the run
 // driver's interface (stage/stage.hpp), with its checkpoint I/O and its diagnostics tables.
 // Instantiated in stage_adapter_<D>d.cpp, one file per dimension (they compile in parallel).
+#include <fmt/format.h>
 #include <mpi.h>
 
 #include <memory>
@@ -48,7 +49,7 @@ class StageAdapter final : public Stage {
 
   H5Output write_fields(const std::string& path) const override {
     return write_fields_h5(path, s_.particles(), s_.time(), s_.steps(), comm_, s_.output_fields(),
-                           S::requested_outputs());
+                           s_.requested_outputs());
   }
 
   void write_checkpoint(const std::string& path, CheckpointMeta meta) const override {
@@ -110,6 +111,18 @@ class StageAdapter final : public Stage {
   double h() const override { return s_.h(); }
   int dimension() const override { return D; }
   const char* kernel_name() const override { return S::KernelType::name; }
+  std::string refinement_summary() const override {
+    if constexpr (requires { s_.refinement_counts(); }) {
+      if (!s_.variable_h()) return {};
+      const auto& c = s_.refinement_counts();
+      return fmt::format("{} splits, {} merges (their kinetic-energy change {:+.3e} J{})", c.splits,
+                         c.merges, c.merge_dke,
+                         D == 3   ? ""
+                         : D == 2 ? "/m"
+                                  : "/m^2");
+    }
+    return {};
+  }
   const char* name() const override { return S::stage_name; }
   const char* label() const override { return S::stage_label; }
   double halo_bytes_per_ghost() const override {

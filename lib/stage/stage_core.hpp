@@ -1,17 +1,18 @@
 #pragma once
 // The state and the step skeleton every SPH stage shares (docs/architecture.md "One step"):
 //
-//   step:      migrate / rebalance -> reorder (every time.reorder_every steps) -> begin_step
+//   step:      migrate / rebalance -> refine -> reorder (every time.reorder_every steps) ->
+//   begin_step
 //              -> the integrator (predictor-corrector, or position Verlet)
 //   evaluate:  prepare_evaluation -> halo exchange -> mirror ghosts -> cell list -> density_pass
 //              -> eos_pass -> halo and mirror refresh -> force_pass
 //
 // A stage derives from StageCore<D, Stage> (CRTP) and supplies its physics as the hooks
 // density_pass, eos_pass, force_pass and compute_dt, and where it needs them begin_step (the
-// burn), prepare_evaluation (a variable h), save_step_start / advance_extra (fields integrated
-// beside x, v and rho) and after_move; the others default to nothing. Pair loops go through
-// for_each_owned, which owns the loop order (the cell list's, so the same bits on any number
-// of ranks) and the neighbour counting.
+// burn), refine (split and merge, after the migration), prepare_evaluation (a variable h),
+// save_step_start / advance_extra (fields integrated beside x, v and rho) and after_move; the
+// others default to nothing. Pair loops go through for_each_owned, which owns the loop order (the
+// cell list's, so the same bits on any number of ranks) and the neighbour counting.
 #include <mpi.h>
 
 #include <cstdint>
@@ -72,6 +73,7 @@ class StageCore {
         gravity_(make_vec<D>(cfg.gravity)) {}
 
   // The hooks a stage may leave out.
+  void refine() {}
   void begin_step() {}
   void prepare_evaluation() {}
   void save_step_start() {}
@@ -185,6 +187,7 @@ template <int D, class Stage>
 double StageCore<D, Stage>::step() {
   migrate_and_rebalance(decomp_, ps_, step_, cfg_, n_global_, last_cut_imbalance_, counters_,
                         timers_, comm_);
+  stage().refine();
   if (step_ % cfg_.reorder_every == 0) reorder();
   stage().begin_step();
   return cfg_.scheme == TimeScheme::position_verlet ? step_position_verlet()

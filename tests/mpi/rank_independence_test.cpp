@@ -1,8 +1,8 @@
 // The same case on any number of ranks gives bitwise the same particles: a small 3D and 2D dam
-// break run for 200 steps, and a 1D TNT-water shock tube (shock stage: variable h, burn) for 1200,
-// and a 3D spherical charge in water (shock stage, octant with mirror symmetry planes, a sphere
-// fill) for 60, on MPI_COMM_WORLD are compared, particle by particle (sorted by id), with the same
-// run on rank 0 alone.
+// break run for 200 steps, a refined 2D dam break (split, merge, variable h) for 1500, and a 1D
+// TNT-water shock tube (shock stage: variable h, burn) for 1200, and a 3D spherical charge in water
+// (shock stage, octant with mirror symmetry planes, a sphere fill) for 60, on MPI_COMM_WORLD are
+// compared, particle by particle (sorted by id), with the same run on rank 0 alone.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -14,6 +14,7 @@
 #include "io/case_config.hpp"
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
+#include "refined_case.hpp"
 #include "stage/bubble_stage.hpp"
 #include "stage/shock_stage.hpp"
 
@@ -202,6 +203,11 @@ TEST(RankIndependence, TwoPhaseBubblePositionVerletBitwise) {
   const std::string from = "time: {end: 1.0}";
   text.replace(text.find(from), from.size(), "time: {end: 1.0, scheme: position_verlet}");
   expect_rank_independent<2, BubbleStage<2, GaussianKernel<2>>>(text.c_str(), 200);
+}
+
+TEST(RankIndependence, RefinedDamBreak2DBitwise) {
+  // 1500 steps (t = 0.2 s): the front has run through the refined box; splits and merges.
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedDamBreak2D, 1500);
 }
 
 TEST(RankIndependence, ShockSphere3DBitwise) {

@@ -20,6 +20,7 @@
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
 #include "kernel/wendland.hpp"
+#include "refined_case.hpp"
 #include "stage/bubble_stage.hpp"
 
 namespace uwx {
@@ -59,7 +60,6 @@ physics:
 time: {end: 1.0}
 )";
 
-// A coarse 3D column whose ranks rebalance often.
 const char* kCase3D = R"(case: db3
 dimension: 3
 domain: {lo: [0, 0, 0], hi: [1.6, 1.2, 0.5]}
@@ -256,6 +256,10 @@ std::string position_verlet(const char* text) {
 TEST(Restart, DamBreak2DSummationPositionVerletBitwise) {
   expect_bitwise_restart<2, WendlandC2Kernel<2>>(position_verlet(kCase2DSummation).c_str(), 200,
                                                  77);
+}
+
+TEST(Restart, RefinedDamBreak2DBitwise) {
+  expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kRefinedDamBreak2D, 1200, 613);
 }
 
 TEST(Restart, Box3DRebalancingBitwise) {

@@ -1,0 +1,77 @@
+#pragma once
+// Where particles should be refined, and when one splits or 2^D siblings merge (docs/theory.md
+// "Adaptive resolution"; the volume rule of Sun, Colagrossi et al. 2021 with the refinement
+// regions of Chiron et al. 2018).
+//
+// A place x asks for a level T(x): a region's level inside it, then bands of each coarser level
+// around it, the band of level l `buffer` kernel supports of level l wide, so that a particle
+// meets none more than one level apart. A particle splits when its volume exceeds `split` times
+// the volume V_0 / 2^(D T) of that level and merges (all 2^D siblings) when each is below `merge`
+// times it: a region refines the particles that enter it and coarsens those that leave it, and a
+// gas that expands refines itself. The merge's level is taken half a band closer to the region
+// than the split's, so that a particle on a band's edge does not split and merge in turn.
+#include <algorithm>
+#include <cmath>
+
+#include "adapt/particle_id.hpp"
+#include "core/vec.hpp"
+#include "io/case_config.hpp"
+
+namespace uwx::adapt {
+
+/// Distance from x to the region (0 inside).
+template <int D>
+double region_distance(const RefineRegion& q, const Vec<D>& x) {
+  if (q.shape != FillShape::block)
+    return std::max(0.0, (x - make_vec<D>(q.centre)).norm() - q.radius);
+  double s = 0.0;
+  for (int d = 0; d < D; ++d) {
+    const double e = std::max({0.0, q.lo[d] - x[d], x[d] - q.hi[d]});
+    s += e * e;
+  }
+  return std::sqrt(s);
+}
+
+template <int D>
+struct RefineRule {
+  const RefinementConfig* cfg = nullptr;
+  double v0 = 0.0;        ///< volume of a level-0 particle at rest [m^D]
+  double dx0 = 0.0;       ///< lattice spacing of level 0 [m]
+  double support0 = 0.0;  ///< kernel support of level 0 [m]
+
+  /// The level of volume v0 / 2^(D L).
+  double level_volume(int level) const { return std::ldexp(v0, -D * level); }
+  /// The width of the band of level l around a region [m].
+  double band(int level) const { return std::ldexp(cfg->buffer * support0, -level); }
+
+  /// The level the regions ask for at x, the regions taken `closer` nearer.
+  int target_level(const Vec<D>& x, double closer) const {
+    int best = 0;
+    for (const RefineRegion& q : cfg->regions) {
+      const double d = region_distance<D>(q, x) - closer;
+      int level = q.level;
+      double edge = 0.0;
+      while (level > 0 && d > edge) {
+        --level;
+        edge += band(level);
+      }
+      best = std::max(best, level);
+    }
+    return best;
+  }
+
+  bool wants_split(const Vec<D>& x, double vol, std::uint64_t id) const {
+    return level_of(id) < cfg->max_level && vol > cfg->split * level_volume(target_level(x, 0.0));
+  }
+  bool wants_merge(const Vec<D>& x, double vol, std::uint64_t id) const {
+    const int level = level_of(id);
+    return level > 0 && vol < cfg->merge * level_volume(target_level(x, 0.5 * band(level)));
+  }
+  /// The lattice spacing of a particle of volume vol (its children sit at +-spacing/4).
+  double spacing(double vol) const {
+    const double r = vol / v0;
+    return dx0 * (D == 1 ? r : D == 2 ? std::sqrt(r) : std::cbrt(r));
+  }
+};
+
+}  // namespace uwx::adapt
