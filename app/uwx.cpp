@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "adapt/initial_count.hpp"
 #include "cli.hpp"
 #include "core/version.hpp"
 #include "io/case_config.hpp"
@@ -144,6 +145,20 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
                                "Pa at the charge",
                                t.water_density, t.atmospheric_pressure, t.gravity,
                                t.atmospheric_pressure + t.water_density * t.gravity * t.depth));
+  }
+  if (c.refinement.enabled) {
+    const std::vector<std::uint64_t> levels = adapt::initial_level_counts(c);
+    std::string per;
+    total = 0;
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      per += fmt::format("{}{}", l ? "/" : "", levels[l]);
+      total += levels[l];
+    }
+    log_line(comm,
+             fmt::format("  refinement: levels 0-{} (spacing down to {:g} m), {} regions; "
+                         "at the start {} particles per level",
+                         c.refinement.max_level, std::ldexp(c.spacing, -c.refinement.max_level),
+                         c.refinement.regions.size(), per));
   }
   log_line(comm,
            fmt::format("  particles: {}, spacing {:g} m, kernel {}, h = {:g} m (h/dx = {:g}), "

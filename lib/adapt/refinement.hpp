@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "adapt/particle_id.hpp"
+#include "adapt/split_merge.hpp"
 #include "core/vec.hpp"
 #include "io/case_config.hpp"
 
@@ -67,6 +68,21 @@ struct RefineRule {
     const int level = level_of(id);
     return level > 0 && vol < cfg->merge * level_volume(target_level(x, 0.5 * band(level)));
   }
+  /// f(x, id, level) for the particles a lattice site (x, id, spacing dx, volume vol) starts
+  /// as: itself, or where its place asks for a deeper level the descendants a split would make
+  /// there, each asked again at its own position.
+  template <class F>
+  void for_each_initial_particle(const Vec<D>& x, std::uint64_t id, double dx, double vol,
+                                 F&& f) const {
+    if (!(vol > cfg->split * level_volume(target_level(x, 0.0)))) {
+      f(x, id, level_of(id));
+      return;
+    }
+    for (unsigned k = 0; k < kChildren<D>; ++k)
+      for_each_initial_particle(child_position<D>(x, dx, k), child_id(id, k), 0.5 * dx,
+                                std::ldexp(vol, -D), f);
+  }
+
   /// The lattice spacing of a particle of volume vol (its children sit at +-spacing/4).
   double spacing(double vol) const {
     const double r = vol / v0;

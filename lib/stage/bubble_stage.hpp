@@ -105,10 +105,6 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   [[gnu::flatten]] void force_pass_impl();
   template <bool Variable>
   [[gnu::flatten]] void colour_gradient_pass();  ///< grad C and the unit normals (surface tension)
-  /// The new particles of one lattice site of a block (refinement: the site's descendants at
-  /// the level its place asks for, each with the state of its own position).
-  template <class Add>
-  void add_site(const Vec<D>& x, std::uint64_t id, double dx, double volume, const Add& add);
 
   double h_, eps2h2_;
   Kernel kernel_;

@@ -115,7 +115,7 @@ void BubbleStage<D, Kernel>::init_particles() {
     tops[b] = top;
     const double rho0 = reference_density(eos_[f.material_index]);
     for_each_lattice_site<D>(f, dx, [&](const Vec<D>& site) {
-      add_site(site, next_id++, dx, cell_volume, [&](const Vec<D>& x, std::uint64_t id, int level) {
+      const auto add = [&](const Vec<D>& x, std::uint64_t id, int level) {
         const double p_h =
             f.initial_pressure == InitialPressure::hydrostatic ? rho0 * gravity_.dot(x - top) : 0.0;
         const std::size_t i = ps_.size();
@@ -127,29 +127,20 @@ void BubbleStage<D, Kernel>::init_particles() {
         ps_.h[i] = std::ldexp(h_, -level);
         ps_.id[i] = id;
         ps_.key[i] = id * 32;
-      });
+      };
+      // Refinement: the site's descendants at the level its place asks for, each with the
+      // state of its own position.
+      if (variable_)
+        rule_.for_each_initial_particle(site, next_id, dx, cell_volume, add);
+      else
+        add(site, next_id, 0);
+      ++next_id;
     });
     if (next_id > adapt::kMaxRoot) throw std::runtime_error("more than 2^32 lattice sites");
   }
   // Every rank made every site; rank 0's copy cuts the domain (equal weights), then each rank
   // keeps the sites in its own box.
   this->keep_own_sites();
-}
-
-template <int D, class Kernel>
-template <class Add>
-void BubbleStage<D, Kernel>::add_site(const Vec<D>& x, std::uint64_t id, double dx, double volume,
-                                      const Add& add) {
-  // The site's descendants at the level its place asks for (adapt/refinement.hpp), each where a
-  // split would put it: the lattice of the level, with the state of its own position.
-  const int level = variable_ ? rule_.target_level(x, 0.0) : 0;
-  if (level == 0 || !(volume > cfg_.refinement.split * rule_.level_volume(level))) {
-    add(x, id, adapt::level_of(id));
-    return;
-  }
-  for (unsigned k = 0; k < adapt::kChildren<D>; ++k)
-    add_site(adapt::child_position<D>(x, dx, k), adapt::child_id(id, k), 0.5 * dx,
-             std::ldexp(volume, -D), add);
 }
 
 template <int D, class Kernel>
@@ -566,9 +557,13 @@ DtLimits BubbleStage<D, Kernel>::initial_dt_estimate(const CaseConfig& cfg) {
   double g = 0, rho_min = cfg.materials[0].density;
   for (int d = 0; d < D; ++d) g += cfg.gravity[d] * cfg.gravity[d];
   for (const auto& m : cfg.materials) rho_min = std::min(rho_min, m.density);
-  DtLimits l = stable_dt(cfg.h(), c_max, 0.0, std::sqrt(g), nu_max,
+  // Refinement: the deepest region's h.
+  int deepest = 0;
+  for (const RefineRegion& q : cfg.refinement.regions) deepest = std::max(deepest, q.level);
+  const double h = std::ldexp(cfg.h(), -deepest);
+  DtLimits l = stable_dt(h, c_max, 0.0, std::sqrt(g), nu_max,
                          DtFactors{cfg.viscous_factor, cfg.cfl, cfg.force_factor});
-  l.capillary = capillary_dt(cfg.h(), rho_min, cfg.surface_tension);
+  l.capillary = capillary_dt(h, rho_min, cfg.surface_tension);
   return l;
 }
 
