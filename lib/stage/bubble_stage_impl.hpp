@@ -152,7 +152,6 @@ void BubbleStage<D, Kernel>::refine() {
   refined_.merges += c.merges;
   refined_.merge_dke += c.merge_dke;
   n_global_ += (c.splits - c.merges) * (adapt::kChildren<D> - 1);
-  if (c.splits + c.merges > 0) this->next_dt_ = 0.0;  // position Verlet: dt from the new set
 }
 
 template <int D, class Kernel>
