@@ -4,12 +4,14 @@
 // regions of Chiron et al. 2018).
 //
 // A place x asks for a level T(x): a region's level inside it, then bands of each coarser level
-// around it, the band of level l `buffer` kernel supports of level l wide, so that a particle
-// meets none more than one level apart. A particle splits when its volume exceeds `split` times
-// the volume V_0 / 2^(D T) of that level and merges (all 2^D siblings) when each is below `merge`
-// times it: a region refines the particles that enter it and coarsens those that leave it, and a
-// gas that expands refines itself. The merge's level is taken half a band closer to the region
-// than the split's, so that a particle on a band's edge does not split and merge in turn.
+// around it, the band of level l `buffer` times as wide as a particle of level l - 1 reaches, so
+// that a particle meets none more than one level apart (where it would, the summation density
+// would count a particle of level L as 2^(D n) sites n levels down: 512 kernel terms at n = 3). A
+// particle splits when its volume exceeds `split` times the volume V_0 / 2^(D T) of that level and
+// merges (all 2^D siblings) when each is below `merge` times it: a region refines the particles
+// that enter it and coarsens those that leave it, and a gas that expands refines itself. The
+// merge's level is taken half a band closer to the region than the split's, so that a particle on a
+// band's edge does not split and merge in turn.
 #include <algorithm>
 #include <cmath>
 
@@ -36,14 +38,15 @@ double region_distance(const RefineRegion& q, const Vec<D>& x) {
 template <int D>
 struct RefineRule {
   const RefinementConfig* cfg = nullptr;
-  double v0 = 0.0;        ///< volume of a level-0 particle at rest [m^D]
-  double dx0 = 0.0;       ///< lattice spacing of level 0 [m]
-  double support0 = 0.0;  ///< kernel support of level 0 [m]
+  double v0 = 0.0;      ///< volume of a level-0 particle at rest [m^D]
+  double dx0 = 0.0;     ///< lattice spacing of level 0 [m]
+  double reach0 = 0.0;  ///< the farthest a level-0 particle meets another level's [m]
 
   /// The level of volume v0 / 2^(D L).
   double level_volume(int level) const { return std::ldexp(v0, -D * level); }
-  /// The width of the band of level l around a region [m].
-  double band(int level) const { return std::ldexp(cfg->buffer * support0, -level); }
+  /// The width of the band of level l >= 1 around a region [m]: `buffer` times the reach of a
+  /// particle of level l - 1 to one of level l + 1, so that the two do not meet.
+  double band(int level) const { return std::ldexp(cfg->buffer * reach0, 1 - level); }
 
   /// The level the regions ask for at x, the regions taken `closer` nearer.
   int target_level(const Vec<D>& x, double closer) const {
@@ -89,5 +92,14 @@ struct RefineRule {
     return dx0 * (D == 1 ? r : D == 2 ? std::sqrt(r) : std::cbrt(r));
   }
 };
+
+/// The farthest a level-0 particle meets one of level 2 [m]: K (h_0 + h_2)/2, the pair's
+/// support; with the summation density K h_0 and sqrt(D)/2 of a spacing more, to the sites of
+/// the level-0 lattice the finer particle stands for (adapt/level_lattice.hpp).
+template <int D>
+double level_reach(const CaseConfig& c) {
+  if (c.density != DensityModel::summation) return 0.625 * c.support_radius();
+  return c.support_radius() + 0.5 * std::sqrt(static_cast<double>(D)) * c.spacing;
+}
 
 }  // namespace uwx::adapt

@@ -992,9 +992,11 @@ const std::vector<KeySpec> kSchema{
      .dflt = kRefine.buffer,
      .lo = 0,
      .lo_open = true,
-     .help = "Width of the band of each level around a region, in kernel supports of that "
-             "level: a region of level 3 is wrapped in bands of levels 2 and 1, so that no "
-             "particle meets one more than a level apart."},
+     .help = "Width of the band of each level l around a region, in units of the reach of a "
+             "particle of level l − 1 to one of level l + 1 (K h_{l−1} + (√D/2) dx_{l−1} with "
+             "the summation density, K (h_{l−1} + h_{l+1})/2 with the continuity density): a "
+             "region of level 3 is wrapped in bands of levels 2 and 1, so that no particle "
+             "meets one more than a level apart (docs/theory.md \"Adaptive resolution\")."},
     {.key = "refinement.every",
      .section = "refinement",
      .type = KeyType::integer,

@@ -51,6 +51,31 @@ class CellList {
       width2_[d] = (ext / dims_[d]) * (ext / dims_[d]);
       ncell *= static_cast<std::size_t>(dims_[d]);
     }
+    first_ = {0, 0, 0};
+    bin(x, key, n, ncell);
+  }
+
+  /// Bin points x[0, n) into the window of `dims` cells from cell `first` of the grid of origin
+  /// lo and inverse cell widths inv_cell (another grid's cells, e.g. a refinement level's over
+  /// its particles only): every point is binned, and every query visits, as on the whole grid.
+  void build_window(const std::vector<Vec<D>>& x, const std::vector<std::uint64_t>& key,
+                    std::size_t n, const Vec<D>& lo, const std::array<double, 3>& inv_cell,
+                    const std::array<long, 3>& first, const std::array<long, 3>& dims) {
+    lo_ = lo;
+    inv_cell_ = inv_cell;
+    first_ = first;
+    dims_ = dims;
+    std::size_t ncell = 1;
+    for (int d = 0; d < D; ++d) {
+      width2_[d] = 1.0 / (inv_cell[d] * inv_cell[d]);
+      ncell *= static_cast<std::size_t>(dims_[d]);
+    }
+    bin(x, key, n, ncell);
+  }
+
+ private:
+  void bin(const std::vector<Vec<D>>& x, const std::vector<std::uint64_t>& key, std::size_t n,
+           std::size_t ncell) {
     cell_of_.resize(n);
     start_.assign(ncell + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -92,6 +117,7 @@ class CellList {
     }
   }
 
+ public:
   /// Calls f(j, dx = xi - x_j, r2) for every point j with |xi - x_j|^2 < radius2 (the point
   /// itself included), in the fixed order. radius must not exceed the cell size.
   template <class F>
@@ -125,7 +151,7 @@ class CellList {
     std::array<long, 3> ci, lo, hi;
     std::array<double, 3> a_lo, a_hi;
     for (int d = 0; d < 3; ++d) {
-      const double t = (xi[d] - lo_[d]) * inv_cell_[d];  // as in coord()
+      const double t = (xi[d] - lo_[d]) * inv_cell_[d] - first_[d];  // as in coord()
       ci[d] = std::clamp(static_cast<long>(std::floor(t)), 0L, dims_[d] - 1);
       const double u_lo = std::max(0.0, t - ci[d] - 1e-9);
       const double u_hi = std::max(0.0, ci[d] + 1 - t - 1e-9);
@@ -236,7 +262,7 @@ class CellList {
   }
 
   long coord(const Vec<D>& x, int d) const {
-    const long c = static_cast<long>(std::floor((x[d] - lo_[d]) * inv_cell_[d]));
+    const long c = static_cast<long>(std::floor((x[d] - lo_[d]) * inv_cell_[d])) - first_[d];
     return std::clamp(c, 0L, dims_[d] - 1);
   }
   std::uint32_t cell_index(const Vec<D>& x) const {
@@ -247,6 +273,7 @@ class CellList {
 
   Vec<D> lo_ = Vec<D>::Zero();
   std::array<long, 3> dims_{1, 1, 1};
+  std::array<long, 3> first_{0, 0, 0};  ///< the window's first cell in its grid
   std::array<double, 3> inv_cell_{1, 1, 1};
   std::array<double, 3> width2_{1, 1, 1};  ///< squared cell widths
   std::vector<std::uint32_t> cell_of_, start_, sorted_, fill_;

@@ -15,9 +15,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/vec.hpp"
+#include "nbr/cell_list.hpp"
 
 namespace uwx {
 
@@ -37,7 +39,6 @@ class LevelCells {
   void build(const std::vector<Vec<D>>& x, const std::vector<std::uint64_t>& key,
              const std::vector<double>& h, std::size_t n, const Box<D>& box, double K,
              const std::array<double, kBands>& band_h) {
-    h_ = &h;
     K_ = K;
     lo_ = box.lo;
     double h_top = 0.0;
@@ -67,6 +68,7 @@ class LevelCells {
                 [&](std::uint32_t a, std::uint32_t c) { return order[a] < order[c]; });
       g.idx.resize(mem.size());
       g.xs.resize(mem.size());
+      g.hs.resize(mem.size());
       g.cells.clear();
       g.start.clear();
       for (std::size_t k = 0; k < perm.size(); ++k) {
@@ -77,18 +79,58 @@ class LevelCells {
         }
         g.idx[k] = mem[perm[k]];
         g.xs[k] = x[mem[perm[k]]];
+        g.hs[k] = h[mem[perm[k]]];
       }
       g.start.push_back(static_cast<std::uint32_t>(perm.size()));
+      g.lo = Vec<D>::Constant(std::numeric_limits<double>::infinity());
+      g.hi = -g.lo;
+      for (const Vec<D>& p : g.xs) {
+        g.lo = g.lo.cwiseMin(p);
+        g.hi = g.hi.cwiseMax(p);
+      }
+      // The band's own cell list for the queries of its own h: the band grid's cells (anchored
+      // at the global box, so the visiting order is every rank's) over the band's bounding box.
+      if (!mem.empty()) {
+        std::vector<Vec<D>> bx(mem.size());
+        std::vector<std::uint64_t> bkey(mem.size());
+        for (std::size_t k = 0; k < mem.size(); ++k) {
+          bx[k] = x[mem[k]];
+          bkey[k] = key[mem[k]];
+        }
+        g.members = mem;
+        std::array<long, 3> first{0, 0, 0}, dims{1, 1, 1};
+        for (int d = 0; d < D; ++d) {
+          first[d] = g.coord(g.lo[d], lo_[d], d);
+          dims[d] = g.coord(g.hi[d], lo_[d], d) - first[d] + 1;
+        }
+        g.same.build_window(bx, bkey, mem.size(), lo_, g.inv_cell, first, dims);
+        g.one_h = std::all_of(g.hs.begin(), g.hs.end(), [&](double v) { return v == g.h_max; });
+      }
     }
   }
 
   /// Calls f(j, x_i - x_j, r^2) for every point j with r^2 < (K h_ij)^2 (the point itself
-  /// included), in the fixed order; hi the smoothing length of the querying point.
+  /// included), in the fixed order; hi the smoothing length of the querying point. With
+  /// slack > 0 also those of another h within K h_i + slack max(h_i, h_j) (the summation
+  /// density's reach to the lattice sites of another level, adapt/level_lattice.hpp).
   template <class F>
-  void for_each_neighbour(const Vec<D>& xi, double hi, F&& f) const {
-    const std::vector<double>& h = *h_;
+  void for_each_neighbour(const Vec<D>& xi, double hi, F&& f, double slack = 0.0) const {
     for (const Band& g : bands_) {
-      const double reach = 0.5 * K_ * (hi + g.h_max);
+      const double reach =
+          slack > 0 && g.h_max != hi
+              ? std::max(0.5 * K_ * (hi + g.h_max), K_ * hi + slack * std::max(hi, g.h_max))
+              : 0.5 * K_ * (hi + g.h_max);
+      if (g.one_h && g.h_max == hi) {  // one h: the uniform cell list's fast query
+        const double r = K_ * hi;
+        g.same.for_each_neighbour(xi, r * r, [&](std::uint32_t k, const Vec<D>& dx, double r2) {
+          f(g.members[k], dx, r2);
+        });
+        continue;
+      }
+      bool apart = false;  // the band's points all farther than reach along an axis
+      for (int d = 0; d < D; ++d)
+        apart = apart || xi[d] + reach < g.lo[d] || xi[d] - reach > g.hi[d];
+      if (apart) continue;
       std::array<long, 3> lo{0, 0, 0}, hi_c{0, 0, 0};
       for (int d = 0; d < D; ++d) {
         lo[d] = g.coord(xi[d] - reach, lo_[d], d);
@@ -105,9 +147,11 @@ class LevelCells {
             for (std::uint32_t k = g.start[ci], e = g.start[ci + 1]; k < e; ++k) {
               const Vec<D> dx = xi - g.xs[k];
               const double r2 = dx.squaredNorm();
-              const std::uint32_t j = g.idx[k];
-              const double s = 0.5 * K_ * (hi + h[j]);
-              if (r2 < s * s) f(j, dx, r2);
+              const double hj = g.hs[k];
+              const double s = slack > 0 && hj != hi ? std::max(0.5 * K_ * (hi + hj),
+                                                                K_ * hi + slack * std::max(hi, hj))
+                                                     : 0.5 * K_ * (hi + hj);
+              if (r2 < s * s) f(g.idx[k], dx, r2);
             }
           }
         }
@@ -123,10 +167,15 @@ class LevelCells {
     double h_max = 0.0;
     std::array<long, 3> dims{1, 1, 1};
     std::array<double, 3> inv_cell{1, 1, 1};
-    std::vector<std::uint64_t> cells;  ///< occupied cells' linear indices, ascending
-    std::vector<std::uint32_t> start;  ///< cells[c]'s points are [start[c], start[c + 1])
-    std::vector<std::uint32_t> idx;    ///< point indices in (cell, key) order
-    std::vector<Vec<D>> xs;            ///< their positions
+    std::vector<std::uint64_t> cells;    ///< occupied cells' linear indices, ascending
+    std::vector<std::uint32_t> start;    ///< cells[c]'s points are [start[c], start[c + 1])
+    std::vector<std::uint32_t> idx;      ///< point indices in (cell, key) order
+    std::vector<Vec<D>> xs;              ///< their positions
+    std::vector<double> hs;              ///< and smoothing lengths
+    Vec<D> lo, hi;                       ///< the bounding box of xs
+    std::vector<std::uint32_t> members;  ///< point indices in the order `same` was built from
+    CellList<D> same;                    ///< the points of the band, for queries of h = h_max
+    bool one_h = false;                  ///< every point of the band has h = h_max
 
     long coord(double x, double lo, int d) const {
       const long c = static_cast<long>(std::floor((x - lo) * inv_cell[d]));
@@ -141,7 +190,6 @@ class LevelCells {
     }
   };
 
-  const std::vector<double>* h_ = nullptr;
   double K_ = 0.0;
   Vec<D> lo_ = Vec<D>::Zero();
   std::vector<Band> bands_;

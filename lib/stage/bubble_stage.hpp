@@ -5,6 +5,7 @@
 // (docs/theory.md "Two phases").
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -95,6 +96,17 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   void advance_extra(double frac_dt);  ///< refinement on: the shift after the corrector
   void prepare_evaluation();           ///< refinement on: h from the volume, the support follows it
   [[gnu::flatten]] void density_pass();
+  /// sigma_a's term for neighbour b at x_ab = x_a - x_b, over the lattice of a's level
+  /// (adapt/level_lattice.hpp), and its gradient with respect to x_a.
+  double lattice_w(std::uint32_t a, std::uint32_t b, const Vec<D>& x_ab) const;
+  Vec<D> lattice_gradient(std::uint32_t a, std::uint32_t b, const Vec<D>& x_ab) const;
+  /// How far past K h_i the summation density reaches for another level's lattice sites, in
+  /// units of the larger h: sqrt(D)/2 spacings bound their offsets (adapt/level_lattice.hpp).
+  double reach_slack() const {
+    return variable_ && cfg_.density == DensityModel::summation
+               ? 0.5 * std::sqrt(static_cast<double>(D)) / cfg_.h_over_spacing
+               : 0.0;
+  }
   template <bool Variable>
   [[gnu::flatten]] void summation_pass();  ///< sigma_i, V_i, rho_i and the neighbour list
   void eos_pass();  ///< p and c of the owned particles from their density, with the cut-off
@@ -108,8 +120,9 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
 
   double h_, eps2h2_;
   Kernel kernel_;
-  std::vector<Eos> eos_;       ///< per material (Tait or polytropic gas)
-  std::vector<double> p_cut_;  ///< per material: the cavitation cut-off pressure (-inf: off)
+  std::vector<Kernel> level_kernel_;  ///< the kernel of each level's h (refinement)
+  std::vector<Eos> eos_;              ///< per material (Tait or polytropic gas)
+  std::vector<double> p_cut_;         ///< per material: the cavitation cut-off pressure (-inf: off)
   std::vector<double> eta_;
   bool multiphase_;  ///< a liquid and a gas: interface sharpness force (2.33)
   double sigma_;     ///< surface tension coefficient (0: off)
@@ -119,11 +132,10 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   std::vector<Vec<D>> normal_;    ///< unit interface normal (zero: none), owned + ghosts
   std::uint64_t cavitating_ = 0;  ///< owned particles cut off at the last evaluation
 
-  // Refinement (variable h): h_i = kappa V_i^(1/D), the pairs with h_ij
+  // Refinement (variable h): h_i = h_0 / 2^L_i, the pairs of two levels with h_ij
   // (phys/symmetric_kernel.hpp).
   bool variable_;
   SymmetricKernel<D, Kernel> vkernel_;
-  double kappa_ = 0.0;
   double h_min_ = 0.0;  ///< smallest h of the last evaluation (all ranks)
   std::array<double, LevelCells<D>::kBands> band_h_{};
   LevelCells<D> lcells_;

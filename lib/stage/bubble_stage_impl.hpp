@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "adapt/level_lattice.hpp"
 #include "core/dispatch.hpp"
 #include "eos/cavitation.hpp"
 #include "io/log.hpp"
@@ -44,10 +45,9 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
     eta_.push_back(m.dynamic_viscosity);
   }
   if (variable_) {
-    // h_i = kappa V_i^(1/D): a level-0 particle at rest has h_0, a particle of level L h_0/2^L.
-    const double v0 = lattice_volume();
-    kappa_ = h_ / (D == 2 ? std::sqrt(v0) : std::cbrt(v0));
-    rule_ = {&cfg_.refinement, v0, cfg_.spacing, Kernel::support * h_};
+    // A particle of level L has h_0 / 2^L (prepare_evaluation) and that level's kernel.
+    rule_ = {&cfg_.refinement, lattice_volume(), cfg_.spacing, adapt::level_reach<D>(cfg_)};
+    for (int l = 0; l <= adapt::kMaxLevel; ++l) level_kernel_.emplace_back(std::ldexp(h_, -l));
   }
 }
 
@@ -163,11 +163,14 @@ void BubbleStage<D, Kernel>::advance_extra(double) {
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::prepare_evaluation() {
   if (!variable_) return;
-  // h_i = kappa (m_i/rho_i)^(1/D), from the last evaluation's volume (thesis eq. 2.24 gives
-  // V = 1/sigma; continuity: V = m/rho now), as the shock stage's h follows rho.
+  // h_i = h_0 / 2^L_i = kappa V_L^(1/D), the smoothing length of the particle's level L_i: the
+  // volume criterion keeps V_i within [merge, split] V_L (adapt/refinement.hpp), and the number
+  // density needs the kernels of the two sides of a gas-liquid interface alike, as in the
+  // uniform scheme, where a compressed gas keeps h (a gas compressed 1000 times would have h/10
+  // with h ~ V_i^(1/D) and sample the liquid next to it with a tenth of its kernel).
   double local[2] = {0.0, 0.0};  // max h, max 1/h
   for (std::size_t i = 0; i < ps_.n_owned; ++i) {
-    ps_.h[i] = smoothing_length<D>(kappa_, ps_.m[i], ps_.rho[i]);
+    ps_.h[i] = std::ldexp(h_, -adapt::level_of(ps_.id[i]));
     local[0] = std::max(local[0], ps_.h[i]);
     local[1] = std::max(local[1], 1.0 / ps_.h[i]);
   }
@@ -181,9 +184,10 @@ void BubbleStage<D, Kernel>::prepare_evaluation() {
     b = std::max(b, ps_.h[i]);
   }
   MPI_Allreduce(band.data(), band_h_.data(), LevelCells<D>::kBands, MPI_DOUBLE, MPI_MAX, comm_);
-  // The largest support K max h_ij = K max h; the halo adds the farthest a particle moves in a
-  // step (dt |u_i| <= cfl h_i).
-  const double support = Kernel::support * h_max;
+  // The largest support K max h_ij = K max h, with the summation density's reach to another
+  // level's lattice sites; the halo adds the farthest a particle moves in a step
+  // (dt |u_i| <= cfl h_i).
+  const double support = (Kernel::support + reach_slack()) * h_max;
   this->set_support(support, support + cfg_.cfl * h_max);
 }
 
@@ -263,34 +267,39 @@ template <bool Variable>
 void BubbleStage<D, Kernel>::summation_pass() {
   // Hu & Adams (2006) number density: sigma_i = sum_j W_ij, V_i = 1/sigma_i (thesis 2.22-2.24).
   // The neighbours found here are kept for the passes after it (nbr/neighbour_list.hpp).
-  // Variable (refinement): W_ij = W(r_ij, h_ij), and each neighbour counted by its level's
-  // volume relative to i's, 2^(D (L_i - L_j)) (exact), so that sigma_i stays 1/V_i across a
-  // level interface (a coarse neighbour holds 2^D fine particles' volume).
+  // Variable (refinement): the sum runs over the lattice of i's level with i's h
+  // (adapt/level_lattice.hpp): a coarser neighbour counts as its descendants' sites, a finer
+  // one, weighted 2^(D (L_i - L_j)), at its ancestor's site, so that a refined lattice at rest
+  // gives each particle its level's lattice volume exactly, as the uniform lattice does (over
+  // the particles as they are, W(r_ij, h_ij), the sum is 7 % off at a level interface, and a
+  // stiff liquid turns a volume error of 1 % into rho c^2 / 100: 22 MPa for water).
   const std::size_t n = ps_.n_owned;
   [[maybe_unused]] const double r2max = kernel_.radius2;
-  [[maybe_unused]] std::array<double, 2 * adapt::kMaxLevel + 1> weight;
-  if constexpr (Variable) {
-    for (int d = -adapt::kMaxLevel; d <= adapt::kMaxLevel; ++d)
-      weight[d + adapt::kMaxLevel] = std::ldexp(1.0, D * d);
-    x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
-  }
+  if constexpr (Variable) x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
   nbrs_.reset(n);
   this->for_each_owned([&](std::uint32_t i) {
     [[maybe_unused]] const double hi = ps_.h[i];
-    [[maybe_unused]] const int li = adapt::level_of(ps_.id[i]) + adapt::kMaxLevel;
+    [[maybe_unused]] const int li = adapt::level_of(ps_.id[i]);
     double sigma = 0.0;
     std::uint64_t visits = 0;
     nbrs_.begin(i);
-    const auto term = [&](std::uint32_t j, const Vec<D>&, double r2) {
-      if constexpr (Variable)
-        sigma += weight[li - adapt::level_of(ps_.id[j])] * vkernel_.w(r2, 0.5 * (hi + ps_.h[j]));
-      else
+    const auto term = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+      if constexpr (Variable) {
+        const int lj = adapt::level_of(ps_.id[j]);
+        if (lj == li) {  // the common case, as fast as without refinement
+          if (r2 >= level_kernel_[li].radius2) return;
+          sigma += level_kernel_[li].w_r2(r2);
+        } else {
+          sigma += lattice_w(i, j, xij);
+        }
+      } else {
         sigma += kernel_.w_r2(r2);
+      }
       nbrs_.add(j);
       ++visits;
     };
     if constexpr (Variable)
-      lcells_.for_each_neighbour(ps_.x[i], hi, term);
+      lcells_.for_each_neighbour(ps_.x[i], hi, term, reach_slack());
     else
       cells_.for_each_neighbour(ps_.x[i], r2max, term);
     nbrs_.end(i);
@@ -298,6 +307,30 @@ void BubbleStage<D, Kernel>::summation_pass() {
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
     return visits;
   });
+}
+
+template <int D, class Kernel>
+double BubbleStage<D, Kernel>::lattice_w(std::uint32_t a, std::uint32_t b,
+                                         const Vec<D>& x_ab) const {
+  double w = 0.0;
+  const int la = adapt::level_of(ps_.id[a]);
+  const Kernel& k = level_kernel_[la];  // h_a
+  adapt::for_each_lattice_site<D>(
+      la, x_ab, ps_.id[b], ps_.key[b], ps_.h[b] / cfg_.h_over_spacing,
+      [&](double q, const Vec<D>& s) { w += q * k.w_r2(s.squaredNorm()); });
+  return w;
+}
+
+template <int D, class Kernel>
+Vec<D> BubbleStage<D, Kernel>::lattice_gradient(std::uint32_t a, std::uint32_t b,
+                                                const Vec<D>& x_ab) const {
+  Vec<D> g = Vec<D>::Zero();
+  const int la = adapt::level_of(ps_.id[a]);
+  const Kernel& k = level_kernel_[la];  // h_a
+  adapt::for_each_lattice_site<D>(
+      la, x_ab, ps_.id[b], ps_.key[b], ps_.h[b] / cfg_.h_over_spacing,
+      [&](double q, const Vec<D>& s) { g += (q * k.fac_r2(s.squaredNorm())) * s; });
+  return g;
 }
 
 template <int D, class Kernel>
@@ -335,7 +368,13 @@ void BubbleStage<D, Kernel>::colour_gradient_pass() {
 template <int D, class Kernel>
 template <ViscosityModel VM, bool Continuity, bool Interface, bool SurfaceTension, bool Variable>
 void BubbleStage<D, Kernel>::force_pass_impl() {
-  // Variable (refinement): W_ij = W(r_ij, h_ij), h_ij = (h_i + h_j)/2 (Monaghan 1992), and the
+  // Variable (refinement), summation density: the pressure force is the derivative of the
+  // internal energy the density defines (summation_pass, adapt/level_lattice.hpp),
+  //   m_i dv_i/dt = - sum_j [p_i V_i^2 grad_i sigma_i(j) - p_j V_j^2 grad_j sigma_j(i)],
+  // sigma_i(j) j's term in sigma_i: Hu & Adams's where the levels agree, antisymmetric, and, being
+  // the density's own, stable at a level interface, where any other force is not with c = 1500.
+  // The viscous and interface terms take W(r_ij, h_ij), h_ij = (h_i + h_j)/2 (Monaghan 1992).
+  // Variable, continuity density: W_ij = W(r_ij, h_ij), and the
   // volume products V_i V_j of Colagrossi & Landrini (2003) for the V_i^2, V_j^2 of Hu & Adams:
   //   m_i dv_i/dt = - sum_j (p_i + p_j) V_i V_j grad_i W_ij,
   // the Hu-Adams form where V_i = V_j, pairwise antisymmetric (momentum is conserved), which
@@ -391,10 +430,22 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
         const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
           ++visits;
           [[maybe_unused]] const double hij = Variable ? 0.5 * (hi + ps_.h[j]) : h;
-          const double fac = Variable ? vkernel_.fac(r2, hij) : kernel_.fac_r2(r2);
+          const double fac = !Variable        ? kernel_.fac_r2(r2)
+                             : ps_.h[j] == hi ? level_kernel_[level_i].fac_r2(r2)
+                                              : vkernel_.fac(r2, hij);
           const Vec<D> vij = vi - v[j];
           double vv_i, vv_j;  // the volume factors of i's and j's terms
-          if constexpr (Variable) {
+          if constexpr (Variable && !Continuity) {
+            // The summation density's own force (see above), Hu & Adams's where L_i = L_j.
+            vv_i = vol_i * ps_.vol[j];
+            vv_j = vv_i;
+            const double pv_j = (ps_.p[j] - p_momentum) * ps_.vol[j] * ps_.vol[j];
+            if (ps_.h[j] == hi)  // one level: h_ij = h_i = h_j
+              force += hu_adams_pressure_force<D>(pv_i, pv_j, fac, xij);
+            else
+              force +=
+                  pv_j * lattice_gradient(j, i, Vec<D>(-xij)) - pv_i * lattice_gradient(i, j, xij);
+          } else if constexpr (Variable) {
             vv_i = vv_j = vol_i * ps_.vol[j];
             fp += hu_adams_pressure_force<D>(p_i * vv_i, (ps_.p[j] - p_momentum) * vv_j, fac, xij);
             const double vf = ps_.vol[j] * fac;
@@ -434,7 +485,9 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
           cells_.for_each_neighbour(x[i], r2max, pair);
         else
           nbrs_.for_each(i, x, pair);
-        if constexpr (Variable) {
+        if constexpr (Variable && !Continuity) {
+          shift_[i] = Vec<D>::Zero();
+        } else if constexpr (Variable) {
           // A full neighbourhood (not a free surface): the corrected gradient and the shift.
           const bool full = b_i.determinant() > 0.5;
           if (mixed && full)  // the consistent gradient, first-order exact

@@ -210,6 +210,11 @@ TEST(RankIndependence, RefinedDamBreak2DBitwise) {
   expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedDamBreak2D, 1500);
 }
 
+TEST(RankIndependence, RefinedBubble2DBitwise) {
+  // 1000 steps (t = 0.1 s): the water has flowed into the refined circle (43 splits, 1 merge).
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedBubble2D, 1000);
+}
+
 TEST(RankIndependence, ShockSphere3DBitwise) {
   // 60 steps (t = 25 us): the charge has burnt and the shock has crossed the rank cuts.
   expect_rank_independent<3, ShockStage<3, GaussianKernel<3>>>(kShockSphere3D, 60);

@@ -1,7 +1,10 @@
 #pragma once
-// The refined case of the rank-count and restart tests: a 2D dam break whose front runs through
+// The refined cases of the rank-count and restart tests: a 2D dam break whose front runs through
 // a refined box on the floor (level 2, bands of level 1 around it), so that particles split as
-// they enter, merge as they leave, and every pair has its own h_ij.
+// they enter, merge as they leave, and every pair has its own h_ij (continuity density); and a
+// 2D bubble in a corner, mirror walls all round, whose collapse draws the water into a refined
+// circle (summation density over each level's lattice sites, adapt/level_lattice.hpp; mirror
+// images of children of both levels).
 namespace uwx::test {
 
 inline constexpr const char* kRefinedDamBreak2D = R"(case: dbr
@@ -22,6 +25,33 @@ refinement:
   buffer: 0.5
   regions:
     - {lo: [0.3, 0], hi: [0.5, 0.12], level: 2}
+)";
+
+inline constexpr const char* kRefinedBubble2D = R"(case: rbc
+dimension: 2
+domain:
+  lo: [0, 0]
+  hi: [0.8, 0.8]
+  walls: {x_lo: free_slip, x_hi: free_slip, y_lo: free_slip, y_hi: free_slip}
+particles: {spacing: 0.04, kernel: wendland_c2, h_over_spacing: 1.3}
+materials:
+  water: {phase: liquid, density: 1000, sound_speed: 40, gamma: 7, background_pressure: 20000}
+  gas: {phase: gas, density: 10, eos: polytropic, pressure: 4000, exponent: 1.4}
+fill:
+  - {material: water, lo: [0, 0], hi: [0.8, 0.8]}
+  - {material: gas, shape: circle, centre: [0, 0], radius: 0.3, inner_pressure: absolute}
+physics:
+  gravity: [0, 0]
+  density: summation
+  viscosity: {model: monaghan, alpha: 0.05}
+  interface_sharpness: 0.0
+time: {end: 0.2}
+decomposition: {rebalance_every: 10}
+refinement:
+  max_level: 2
+  buffer: 0.5
+  regions:
+    - {shape: circle, centre: [0, 0], radius: 0.15, level: 2}
 )";
 
 }  // namespace uwx::test

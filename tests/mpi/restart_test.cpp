@@ -262,6 +262,10 @@ TEST(Restart, RefinedDamBreak2DBitwise) {
   expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kRefinedDamBreak2D, 1200, 613);
 }
 
+TEST(Restart, RefinedBubble2DBitwise) {
+  expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kRefinedBubble2D, 900, 451);
+}
+
 TEST(Restart, Box3DRebalancingBitwise) {
   expect_bitwise_restart<3, GaussianKernel<3>>(kCase3D, 120, 60);
 }

@@ -32,16 +32,16 @@ RefinementConfig band_config() {
 
 TEST(RefineRule, BandsOfTheCoarserLevelsAroundARegion) {
   const RefinementConfig c = band_config();
-  const RefineRule<2> rule{&c, 1e-4, 0.01, 0.08};  // band of level l: 0.08 / 2^l wide
+  const RefineRule<2> rule{&c, 1e-4, 0.01, 0.08};  // band of level l: 0.08 / 2^(l-1) wide
   EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.5), 0.0), 3);
   EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6), 0.0), 3);          // on the surface
-  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.019), 0.0), 2);  // band of level 2: 0.02 m
-  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.021), 0.0), 1);  // level 1: 0.04 m more
-  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.059), 0.0), 1);
-  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.061), 0.0), 0);
+  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.039), 0.0), 2);  // band of level 2: 0.04 m
+  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.041), 0.0), 1);  // level 1: 0.08 m more
+  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.119), 0.0), 1);
+  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.121), 0.0), 0);
   EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.1), 0.0), 0);
   // Nearer by `closer`: the merge's hysteresis.
-  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.061), 0.01), 1);
+  EXPECT_EQ(rule.target_level(Vec<2>(0.5, 0.6 + 0.121), 0.01), 1);
 }
 
 TEST(RefineRule, SplitAndMergeByVolumeAgainstThePlacesLevel) {
