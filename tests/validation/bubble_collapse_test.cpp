@@ -30,6 +30,8 @@ namespace uwx {
 namespace {
 
 const std::string kCase = std::string(UWX_SOURCE_DIR) + "/inputs/bubble_collapse_rp.yaml";
+const std::string kRefinedCase =
+    std::string(UWX_SOURCE_DIR) + "/inputs/bubble_collapse_refined.yaml";
 
 /// The case file: kCase, or UWX_BUBBLE_COLLAPSE_CASE (a variant, e.g. the thesis's gas law).
 std::string case_file() {
@@ -80,14 +82,15 @@ struct Collapse {
 
 /// Runs the case (with the overrides and those of UWX_BUBBLE_COLLAPSE_SET) to t_stop and tracks
 /// R(t) after every step.
-Collapse run_collapse(std::vector<std::string> overrides, double t_stop) {
+Collapse run_collapse(std::vector<std::string> overrides, double t_stop,
+                      const std::string& file = case_file()) {
   if (const char* extra = std::getenv("UWX_BUBBLE_COLLAPSE_SET")) {
     std::stringstream s(extra);
     for (std::string o; std::getline(s, o, ';');)
       if (!o.empty()) overrides.push_back(o);
   }
   Collapse c;
-  c.cfg = read(overrides, case_file());
+  c.cfg = read(overrides, file);
   BubbleStage<3, WendlandC2Kernel<3>> stage(c.cfg, MPI_COMM_WORLD);
   stage.init_particles();
   bool past_min = false;
@@ -146,6 +149,39 @@ TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
   EXPECT_LT(std::abs(err), 0.10);
   EXPECT_LT(c.t_min, 0.98 * 1.35 * ref.t_min);     // a minimum, not the end of the run
   EXPECT_NEAR(c.t_min, 0.04678, 0.002 * 0.04678);  // regression: the measured t_min, 0.2 %
+}
+
+// The refined collapse (inputs/bubble_collapse_refined.yaml at CI size: dx = 0.18 m, level 1,
+// 0.09 m, within 0.9 m of the centre) against Keller-Miksis (c = 1500 m/s, the water's) and
+// against the uniform lattice of its level 0. Measured: refined 6,315 -> 6,301 particles, 3,257
+// steps, t_min = 0.04669 s (KM 0.04664 s, +0.11 %), R_min = 0.1814 m; uniform 5,832 particles,
+// t_min = 0.04678 s, R_min = 0.2072 m: the refined bubble collapses 12 % deeper, with 14 % of
+// the particles of the uniform lattice at 0.09 m (46,656). The full run (level 3, 0.015 m) is in
+// docs/validation.md "Refined collapse".
+TEST(BubbleCollapse, RefinedCollapseGoesDeeperThanItsCoarseLattice) {
+  bubble::RpParams km = collapse_reference();
+  km.keller_miksis = true;
+  km.c = 1500.0;
+  const bubble::RpResult ref = bubble::solve_rayleigh_plesset(km);
+  const double t_stop = 1.35 * ref.t_min;
+  const Collapse refined = run_collapse({"particles.spacing=0.18", "refinement.regions[0].level=1",
+                                         "refinement.regions[0].radius=0.9"},
+                                        t_stop, kRefinedCase);
+  const Collapse uniform = run_collapse({"particles.spacing=0.18"}, t_stop, kCase);
+  const double err = (refined.t_min - ref.t_min) / ref.t_min;
+  std::printf(
+      "refined collapse: %llu particles, %ld steps in %.1f s; t_min = %.5f s (KM %.5f s, error "
+      "%+.2f %%), R_min = %.4f m (KM %.4f m); uniform: %llu particles, t_min = %.5f s, R_min = "
+      "%.4f m\n",
+      static_cast<unsigned long long>(refined.particles), refined.steps, refined.wall,
+      refined.t_min, ref.t_min, 100 * err, refined.r_min, ref.r_min,
+      static_cast<unsigned long long>(uniform.particles), uniform.t_min, uniform.r_min);
+  EXPECT_LT(std::abs(err), 0.02);                        // the bound on t_min
+  EXPECT_LT(refined.t_min, 0.98 * t_stop);               // a minimum, not the end of the run
+  EXPECT_LT(refined.r_min, 0.92 * uniform.r_min);        // deeper than its coarse lattice
+  EXPECT_LT(refined.particles, 46656 / 5);               // 1/5 of the uniform fine lattice
+  EXPECT_NEAR(refined.t_min, 0.04669, 0.002 * 0.04669);  // regression: 0.2 %
+  EXPECT_NEAR(refined.r_min, 0.1814, 0.02 * 0.1814);     // regression: 2 %
 }
 
 }  // namespace uwx
