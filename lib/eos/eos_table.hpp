@@ -44,6 +44,19 @@ inline double reference_state_pressure(const Eos& eos) {
   return evaluate_eos(eos, reference_density(eos), 0.0).p;
 }
 
+/// The energy per unit mass a barotropic form stores at density rho (TaitEos::energy,
+/// PolytropicGasEos::energy) [J/kg].
+inline double barotropic_energy(const Eos& eos, double rho) {
+  return std::visit(
+      [rho](const auto& m) -> double {
+        if constexpr (requires { m.energy(rho); })
+          return m.energy(rho);
+        else
+          throw std::logic_error("barotropic_energy: the EOS is not barotropic");
+      },
+      eos);
+}
+
 /// The density at pressure p of a barotropic form (the initial state of the bubble stage).
 inline double density_at(const Eos& eos, double p) {
   return std::visit(

@@ -19,6 +19,9 @@ struct PolytropicGasEos {
   double pressure(double rho) const { return p_ref * std::pow(rho / rho0, kappa); }
   /// c = sqrt(dp/drho) = sqrt(kappa p / rho).
   double sound_speed(double rho) const { return std::sqrt(kappa * pressure(rho) / rho); }
+  /// Internal energy per unit mass, p / ((kappa - 1) rho): int_0^rho p/rho'^2 drho', the work
+  /// the gas has taken in from vacuum along its adiabat [J/kg].
+  double energy(double rho) const { return pressure(rho) / ((kappa - 1.0) * rho); }
   /// The density at which the law gives pressure p > 0 (inverse of pressure()).
   double density(double p) const { return rho0 * std::pow(p / p_ref, 1.0 / kappa); }
 };

@@ -18,6 +18,13 @@ struct TaitEos {
   }
   /// c = sqrt(dp/drho) = c0 (rho/rho0)^((gamma-1)/2).
   double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+  /// The work done on a unit mass compressed from rho0 to rho, int_rho0^rho p/rho'^2 drho' (the
+  /// liquid's compression energy, background pressure included) [J/kg]:
+  ///   P0/rho0 [(rho/rho0)^(gamma-1) - 1]/(gamma - 1) + (p_b - P0) (1/rho0 - 1/rho).
+  double energy(double rho) const {
+    return p0() / rho0 * (std::pow(rho / rho0, gamma - 1.0) - 1.0) / (gamma - 1.0) +
+           (pb - p0()) * (1.0 / rho0 - 1.0 / rho);
+  }
   /// The density at which the EOS gives pressure p (inverse of pressure()).
   double density(double p) const { return rho0 * std::pow(1.0 + (p - pb) / p0(), 1.0 / gamma); }
 };

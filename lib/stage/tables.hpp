@@ -70,6 +70,27 @@ class EnergyTable : public Table {
   const S& s_;
 };
 
+/// bubble_energy.csv: the bubble stage's energy budget (BubbleEnergy); its own name, as an
+/// explosion run writes the shock stage's energy.csv into the same folder.
+template <class S>
+class BubbleEnergyTable : public Table {
+ public:
+  explicit BubbleEnergyTable(const S& s) : s_(s) {}
+  std::string file_name() const override { return "bubble_energy.csv"; }
+  std::vector<std::string> columns() const override {
+    return {"t",         "liquid_kinetic", "gas_kinetic", "gas_internal", "liquid_compression",
+            "potential", "total"};
+  }
+  std::vector<double> row() override {
+    const auto e = s_.energy();  // collective
+    return {s_.time(),   e.liquid_kinetic, e.gas_kinetic, e.gas_internal, e.liquid_compression,
+            e.potential, e.total()};
+  }
+
+ private:
+  const S& s_;
+};
+
 /// gauges.csv: the pressure at the gauges, at the time of the state they read.
 template <class S>
 class GaugesTable : public Table {

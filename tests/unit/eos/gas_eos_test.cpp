@@ -3,7 +3,9 @@
 // gas (eq. 2.45), P_Rmax [(rho/rho0)^gamma - 1] + p_b, and how the two relate.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "eos/eos_table.hpp"
 
@@ -81,6 +83,31 @@ TEST(EosTable, PolytropicGasIgnoresTheInternalEnergy) {
   const EosState s = evaluate_eos(e, 2.0, 1e6);
   EXPECT_NEAR(s.p, 14194.376124672, 1e-6);
   EXPECT_NEAR(s.c, 94.188561290, 1e-8);
+}
+
+TEST(BarotropicEnergy, TheDerivativeIsPOverRhoSquared) {
+  // e(rho) = int p/rho^2 drho (bubble_energy.csv): de/drho = p/rho^2 by central differences,
+  // for the 1500 m/s water with its background, the soft far-field layer and the gas.
+  const Eos water = TaitEos{1000.0, 1500.0, 7.0, 135660.0};
+  const Eos layer = TaitEos{1000.0, 10.0, 7.0, 135660.0};
+  const Eos gas = PolytropicGasEos{10.0, 5946.2, 1.25};
+  for (const auto& [eos, rhos] : {std::pair{water, std::array{999.0, 1000.0, 1003.0}},
+                                  std::pair{layer, std::array{990.0, 1000.0, 1010.0}},
+                                  std::pair{gas, std::array{1.0, 10.0, 12000.0}}}) {
+    for (double rho : rhos) {
+      const double d = 1e-5 * rho;
+      const double slope =
+          (barotropic_energy(eos, rho + d) - barotropic_energy(eos, rho - d)) / (2 * d);
+      const double p = evaluate_eos(eos, rho, 0.0).p;
+      EXPECT_NEAR(slope, p / (rho * rho), 1e-6 * std::abs(p / (rho * rho)));
+    }
+  }
+  // The liquid's is 0 at rho0, and a layer at p_b expanded by 1 % has given up p_b dV.
+  EXPECT_EQ(barotropic_energy(water, 1000.0), 0.0);
+  EXPECT_NEAR(barotropic_energy(layer, 990.0), -135660.0 * (1.0 / 990.0 - 1.0 / 1000.0),
+              0.01 * 135660.0 * (1.0 / 990.0 - 1.0 / 1000.0));
+  // The gas's is p/((kappa - 1) rho): 5946.2 / (0.25 * 10) J/kg at rho0.
+  EXPECT_NEAR(barotropic_energy(gas, 10.0), 2378.48, 1e-9);
 }
 
 }  // namespace
