@@ -154,11 +154,17 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
       per += fmt::format("{}{}", l ? "/" : "", levels[l]);
       total += levels[l];
     }
+    const RefineInterface& q = c.refinement.at_interface;
     log_line(comm,
-             fmt::format("  refinement: levels 0-{} (spacing down to {:g} m), {} regions; "
-                         "at the start {} particles per level",
+             fmt::format("  refinement: levels 0-{} (spacing down to {:g} m), {} regions{}; "
+                         "at the start {} particles per level{}",
                          c.refinement.max_level, std::ldexp(c.spacing, -c.refinement.max_level),
-                         c.refinement.regions.size(), per));
+                         c.refinement.regions.size(),
+                         q.enabled ? fmt::format(", level {} within {:g} m of the gas-liquid "
+                                                 "interface",
+                                                 q.level, q.width)
+                                   : "",
+                         per, q.enabled ? " before the interface's" : ""));
   }
   log_line(comm,
            fmt::format("  particles: {}, spacing {:g} m, kernel {}, h = {:g} m (h/dx = {:g}), "

@@ -11,7 +11,7 @@ template <int D>
 std::vector<std::uint64_t> counts(const CaseConfig& cfg) {
   std::vector<std::uint64_t> n(cfg.refinement.max_level + 1, 0);
   // Volumes relative to a lattice particle's: the rule compares ratios only.
-  const RefineRule<D> rule{&cfg.refinement, 1.0, cfg.spacing, level_reach<D>(cfg)};
+  const RefineRule<D> rule{&cfg.refinement, 1.0, cfg.spacing, level_reach<D>(cfg), 0.0};
   for (const FillConfig& f : cfg.fill) {
     if (f.shape != FillShape::block) continue;
     for_each_lattice_site<D>(f, cfg.spacing, [&](const Vec<D>& x) {

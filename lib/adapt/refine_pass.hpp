@@ -8,7 +8,9 @@
 // child (child 0), d_max = min(parent spacing, 0.45 halo range). The rank that owns child 0
 // merges the group into it from its copies of the siblings, and the ranks that own the others
 // drop them; each decides from the same bytes of the same particles, which it holds: all are
-// within d_max of child 0 and so within 2 d_max < halo range of its box.
+// within d_max of child 0 and so within 2 d_max < halo range of its box. The distance to the
+// gas-liquid interface (`refinement.interface`) is taken from the positions at the start of the
+// pass, gathered from every rank (adapt/interface_distance.hpp).
 #include <mpi.h>
 
 #include <array>
@@ -16,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "adapt/interface_distance.hpp"
 #include "adapt/refinement.hpp"
 #include "adapt/split_merge.hpp"
 #include "core/particles.hpp"
@@ -36,12 +39,19 @@ RefineCounts refine_particles(ParticleSet<D>& ps, Decomposition<D>& decomp,
   constexpr unsigned K = kChildren<D>;
   ps.clear_ghosts();
   decomp.halo().exchange(ps, comm);
+  const bool at_interface = rule.cfg->at_interface.enabled;
+  const InterfaceDistance<D> iface =
+      at_interface ? InterfaceDistance<D>(ps, rule.support0, rule.interface_reach(), comm)
+                   : InterfaceDistance<D>();
+  const auto d_if = [&](std::size_t i) {
+    return at_interface ? iface(ps.x[i], ps.phase[i]) : kNoInterface;
+  };
   const std::size_t n = ps.n_owned, all = ps.size();
   std::vector<bool> merging(all);
   std::unordered_map<std::uint64_t, std::uint32_t> index;
   index.reserve(all);
   for (std::size_t i = 0; i < all; ++i) {
-    merging[i] = rule.wants_merge(ps.x[i], ps.vol[i], ps.id[i]);
+    merging[i] = rule.wants_merge(ps.x[i], ps.vol[i], ps.id[i], d_if(i));
     if (merging[i]) index.emplace(ps.id[i], static_cast<std::uint32_t>(i));
   }
   const double range = decomp.range();
@@ -77,7 +87,7 @@ RefineCounts refine_particles(ParticleSet<D>& ps, Decomposition<D>& decomp,
   remove_owned(ps, drop);
   const std::size_t kept = ps.n_owned;
   for (std::size_t i = 0; i < kept; ++i)
-    if (rule.wants_split(ps.x[i], ps.vol[i], ps.id[i])) {
+    if (rule.wants_split(ps.x[i], ps.vol[i], ps.id[i], d_if(i))) {
       split<D>(ps, i, rule.spacing(ps.vol[i]));
       ++local.splits;
     }

@@ -398,7 +398,7 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       number_or(r, o, "output", "diagnostics_interval", c.output_interval / 10);
   c.progress_seconds = number(r, o, "output", "progress_seconds");
   c.dam_front = boolean(r, o, "output", "dam_front");
-  if (c.stage == StageKind::shock) c.energy_csv = boolean(r, o, "output", "energy");
+  c.energy_csv = boolean_or(r, o, "output", "energy", c.stage == StageKind::shock);
   c.bubble = boolean_or(r, o, "output", "bubble", c.has_gas());
   if (c.stop_at_rebound && !c.bubble)
     r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",

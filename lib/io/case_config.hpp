@@ -106,12 +106,21 @@ struct RefineRegion {
   int line = 0;
 };
 
+/// `refinement.interface` (adapt/interface_distance.hpp): particles within `width` of the
+/// gas-liquid interface are refined to `level`, with bands of the coarser levels around them.
+struct RefineInterface {
+  bool enabled = false;  ///< a `refinement.interface:` section is present
+  int level = 1;
+  double width = 0.0;  ///< [m]
+};
+
 /// Adaptive particle resolution (bubble stage; docs/input.md "Refinement"): levels of spacing
 /// dx / 2^L, a per-particle h following the particle's volume, split and merge.
 struct RefinementConfig {
   bool enabled = false;  ///< a `refinement:` section is present
   int max_level = 3;     ///< the deepest level (levels 0 .. max_level)
   std::vector<RefineRegion> regions;
+  RefineInterface at_interface;
   /// Split when V_i > split V_target, merge 2^D siblings when each V_k < merge V_target (0: the
   /// defaults 2^(D/2), 2^(-D/2), the geometric middle between two levels).
   double split = 0.0, merge = 0.0;
@@ -219,8 +228,8 @@ struct CaseConfig {
 
   double output_interval = 0.1;
   double diagnostics_interval = 0.01;
-  bool dam_front = false;           ///< write front.csv (dam-break surge front and column height)
-  bool energy_csv = false;          ///< write energy.csv (shock stage; on by default there)
+  bool dam_front = false;   ///< write front.csv (dam-break surge front and column height)
+  bool energy_csv = false;  ///< write energy.csv (shock stage, on by default) / bubble_energy.csv
   std::vector<GaugeConfig> gauges;  ///< pressure gauges, written to gauges.csv (none: no file)
   TransitionConfig transition;
   RefinementConfig refinement;

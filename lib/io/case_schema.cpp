@@ -921,8 +921,15 @@ const std::vector<KeySpec> kSchema{
     {.key = "output.energy",
      .section = "output",
      .type = KeyType::boolean,
-     .dflt = 1,
-     .help = "Shock stage only: write `energy.csv` (the energy budget)."},
+     .default_text = "`true` in the shock stage, `false` in the bubble stage",
+     .help = "Write the energy budget. Shock stage, `energy.csv`: kinetic, internal, chemical "
+             "released, total and its drift. Bubble stage, `bubble_energy.csv`: the liquid's "
+             "and the gas's kinetic "
+             "energy, the gas's internal energy, the liquid's compression energy (the work "
+             "int p/rho^2 drho from rho0, the background pressure's included), the potential "
+             "energy in gravity and their total, which changes only by viscous dissipation, "
+             "merges and the time integration (docs/theory.md \"Energy budget of the bubble "
+             "stage\")."},
     {.key = "output.bubble",
      .section = "output",
      .type = KeyType::boolean,
@@ -1004,6 +1011,33 @@ const std::vector<KeySpec> kSchema{
      .lo = 1,
      .hi = 1e9,
      .help = "Steps between refinement passes (at the start of a step)."},
+    {.key = "refinement.interface",
+     .section = "refinement",
+     .type = KeyType::map,
+     .default_text = "none",
+     .help = "Refine the particles near the gas-liquid interface (below): the region follows "
+             "the interface as it moves, with bands of the coarser levels around it. Needs a "
+             "gas and a liquid."},
+    {.key = "refinement.interface.level",
+     .section = "refinement",
+     .type = KeyType::integer,
+     .lo = 1,
+     .hi = 7,
+     .default_text = "`max_level`",
+     .also = "at most `max_level`",
+     .help = "The level of the particles within `width` of the interface. A gas particle "
+             "there does not merge however much it is compressed."},
+    {.key = "refinement.interface.width",
+     .section = "refinement",
+     .type = KeyType::number,
+     .unit = "m",
+     .required = true,
+     .lo = 0,
+     .lo_open = true,
+     .also = "at least the kernel support of a level `level` − 1 particle, K h / 2^(level−1)",
+     .help = "How far the level reaches from the interface: a liquid particle within `width` "
+             "of the nearest gas particle, a gas particle within `width` of the nearest liquid "
+             "particle that has a gas particle within its kernel support."},
     {.key = "refinement.regions",
      .section = "refinement",
      .type = KeyType::list,

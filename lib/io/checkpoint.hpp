@@ -25,7 +25,7 @@ namespace uwx {
 /// Version of the file layout; read_checkpoint reads this version only. 3: the particle datasets
 /// and the checksum follow the field registry (core/particles.hpp); the tables' lengths are one
 /// name -> bytes map.
-inline constexpr std::int64_t kCheckpointFormat = 3;
+inline constexpr std::int64_t kCheckpointFormat = 4;
 
 /// A checkpoint that is missing, unreadable, corrupt or of another kind: bad input (exit code 2).
 /// The message names the file.
@@ -47,6 +47,10 @@ struct CheckpointMeta {
   double next_dt = 0.0;   ///< position Verlet: dt of the next step (0: none; format >= 2)
   std::uint64_t evaluations = 0, neighbour_visits = 0, wall_putbacks = 0, migrated = 0,
                 rebalances = 0;  ///< counters, summed over the ranks where they differ
+  /// Refinement since the start of the run (format >= 4): splits, merges and the merges'
+  /// kinetic-energy change [J (per m^(3-D))].
+  std::uint64_t refine_splits = 0, refine_merges = 0;
+  double refine_merge_dke = 0.0;
 
   // The run loop's output schedule.
   double next_out = 0.0, next_diag = 0.0;  ///< next field output and diagnostics times [s]

@@ -31,6 +31,21 @@
 
 namespace uwx {
 
+/// Energy of the bubble stage's system (summed over the ranks; energy.csv): with barotropic
+/// materials the pressure work is stored in each particle's e(rho) (TaitEos::energy,
+/// PolytropicGasEos::energy), so total() changes only by the viscous dissipation, the merges'
+/// kinetic-energy change and the time integration's error [J (per m^(3-D))].
+struct BubbleEnergy {
+  double liquid_kinetic = 0.0;      ///< sum over the liquid of m |v|^2/2
+  double gas_kinetic = 0.0;         ///< sum over the gas of m |v|^2/2
+  double gas_internal = 0.0;        ///< sum over the gas of m e(rho)
+  double liquid_compression = 0.0;  ///< sum over the liquid of m e(rho), 0 at rho0
+  double potential = 0.0;           ///< -sum m g.x
+  double total() const {
+    return liquid_kinetic + gas_kinetic + gas_internal + liquid_compression + potential;
+  }
+};
+
 template <int D, class Kernel>
 class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   using Core = StageCore<D, BubbleStage>;
@@ -61,13 +76,17 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
 
   /// Colour gradient grad C of the owned particles (surface tension on; C = 1 in the gas).
   const std::vector<Vec<D>>& colour_gradient() const { return grad_c_; }
+  /// The energy budget of the current state (collective).
+  BubbleEnergy energy() const;
   /// Owned liquid particles whose pressure the cavitation cut-off set at the last evaluation.
   std::uint64_t cavitating_count() const { return cavitating_; }
   double h() const { return h_; }
   /// Refinement on: each particle has its own h (below), and particles split and merge.
   bool variable_h() const { return variable_; }
-  /// Splits, merges and their kinetic-energy change since the start (this run or restart).
+  /// Splits, merges and their kinetic-energy change since the start of the run (a restart
+  /// continues the checkpoint's).
   const adapt::RefineCounts& refinement_counts() const { return refined_; }
+  void set_refinement_counts(const adapt::RefineCounts& c) { refined_ = c; }
   /// Estimate of the first time step (for --check), from the reference sound speeds.
   static DtLimits initial_dt_estimate(const CaseConfig& cfg);
 
@@ -91,7 +110,10 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
                              const std::vector<Vec<D>>& tops, const SetState& set_state);
   // The stage's hooks (stage/stage_core.hpp); the pair passes are flattened (for_each_owned).
   double lattice_volume() const;  ///< volume of a level-0 particle at rest
-  void refine();                  ///< refinement on: split and merge (adapt/refine_pass.hpp)
+  /// The fill of init_particles, the sites with ids in `split` (sorted) refined as well.
+  void fill_particles(const std::vector<std::uint64_t>& split);
+  void refine();                      ///< refinement on: split and merge (adapt/refine_pass.hpp)
+  adapt::RefineCounts refine_pass();  ///< one pass of refine(), counted
   void save_step_start() { advances_ = 0; }
   void advance_extra(double frac_dt);  ///< refinement on: the shift after the corrector
   void prepare_evaluation();           ///< refinement on: h from the volume, the support follows it

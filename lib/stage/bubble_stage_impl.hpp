@@ -46,7 +46,8 @@ BubbleStage<D, Kernel>::BubbleStage(const CaseConfig& cfg, MPI_Comm comm)
   }
   if (variable_) {
     // A particle of level L has h_0 / 2^L (prepare_evaluation) and that level's kernel.
-    rule_ = {&cfg_.refinement, lattice_volume(), cfg_.spacing, adapt::level_reach<D>(cfg_)};
+    rule_ = {&cfg_.refinement, lattice_volume(), cfg_.spacing, adapt::level_reach<D>(cfg_),
+             Kernel::support * h_};
     for (int l = 0; l <= adapt::kMaxLevel; ++l) level_kernel_.emplace_back(std::ldexp(h_, -l));
   }
 }
@@ -64,6 +65,37 @@ double BubbleStage<D, Kernel>::lattice_volume() const {
 
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::init_particles() {
+  fill_particles({});
+  if (!variable_ || !cfg_.refinement.at_interface.enabled) return;
+  // The interface's refinement needs the phases, which the circles and spheres set last, so the
+  // passes of the run refine the filled particles (a pass a level), and the particles are then
+  // filled again, refined where the passes split them: each child takes the phase and state of
+  // its own position, and the interface keeps the fine lattice's shape, not the coarse one's.
+  for (int l = 0; l <= cfg_.refinement.max_level; ++l)
+    if (refine_pass().splits == 0) break;
+  std::vector<std::uint64_t> split;
+  for (std::size_t i = 0; i < ps_.n_owned; ++i)
+    for (std::uint64_t id = ps_.id[i]; adapt::level_of(id) > 0;) {
+      id = adapt::parent_id(id);
+      split.push_back(id);
+    }
+  split = adapt::gather_ids(split, comm_);
+  std::sort(split.begin(), split.end());
+  split.erase(std::unique(split.begin(), split.end()), split.end());
+  ps_.clear_ghosts();
+  ps_.n_owned = 0;
+  ps_.resize(0);
+  fill_particles(split);
+  for (int l = 0; l <= cfg_.refinement.max_level; ++l)
+    if (refine_pass().splits == 0) break;
+  refined_ = {};  // the run's splits and merges, as with the regions' refinement at the start
+}
+
+template <int D, class Kernel>
+void BubbleStage<D, Kernel>::fill_particles(const std::vector<std::uint64_t>& split) {
+  const auto split_also = [&split](std::uint64_t id) {
+    return std::binary_search(split.begin(), split.end(), id);
+  };
   const double dx = cfg_.spacing;
   const double cell_volume = lattice_volume();
   std::uint64_t next_id = 0;
@@ -131,7 +163,7 @@ void BubbleStage<D, Kernel>::init_particles() {
       // Refinement: the site's descendants at the level its place asks for, each with the
       // state of its own position.
       if (variable_)
-        rule_.for_each_initial_particle(site, next_id, dx, cell_volume, add);
+        rule_.for_each_initial_particle(site, next_id, dx, cell_volume, add, split_also);
       else
         add(site, next_id, 0);
       ++next_id;
@@ -146,12 +178,18 @@ void BubbleStage<D, Kernel>::init_particles() {
 template <int D, class Kernel>
 void BubbleStage<D, Kernel>::refine() {
   if (!variable_ || this->step_ % cfg_.refinement.every != 0) return;
+  refine_pass();
+}
+
+template <int D, class Kernel>
+adapt::RefineCounts BubbleStage<D, Kernel>::refine_pass() {
   const adapt::RefineCounts c = adapt::refine_particles<D>(ps_, decomp_, rule_, comm_);
   this->counters_.wall_putbacks += this->walls_.enforce(ps_);  // children by a wall
   refined_.splits += c.splits;
   refined_.merges += c.merges;
   refined_.merge_dke += c.merge_dke;
   n_global_ += (c.splits - c.merges) * (adapt::kChildren<D> - 1);
+  return c;
 }
 
 template <int D, class Kernel>
@@ -666,6 +704,24 @@ ExtraFields BubbleStage<D, Kernel>::output_fields() const {
   }
   f.emplace_back("gas_fraction", std::move(frac));
   return f;
+}
+
+template <int D, class Kernel>
+BubbleEnergy BubbleStage<D, Kernel>::energy() const {
+  const auto gas = static_cast<std::uint8_t>(Phase::gas);
+  double local[5] = {0, 0, 0, 0, 0};
+  for (std::size_t i = 0; i < ps_.n_owned; ++i) {
+    const double m = ps_.m[i];
+    const double kinetic = 0.5 * m * ps_.v[i].squaredNorm();
+    const double stored = m * barotropic_energy(eos_[ps_.mat[i]], ps_.rho[i]);
+    const bool in_gas = ps_.phase[i] == gas;
+    local[in_gas ? 1 : 0] += kinetic;
+    local[in_gas ? 2 : 3] += stored;
+    local[4] -= m * gravity_.dot(ps_.x[i]);
+  }
+  double g[5];
+  MPI_Allreduce(local, g, 5, MPI_DOUBLE, MPI_SUM, comm_);
+  return {g[0], g[1], g[2], g[3], g[4]};
 }
 
 }  // namespace uwx

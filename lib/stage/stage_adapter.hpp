@@ -42,6 +42,9 @@ class StageAdapter final : public Stage {
     st.counters = {ck.meta.evaluations, ck.meta.neighbour_visits, ck.meta.wall_putbacks,
                    ck.meta.migrated, ck.meta.rebalances};
     s_.restore_state(std::move(ck.particles), st);
+    if constexpr (requires { s_.refinement_counts(); })
+      s_.set_refinement_counts(
+          {ck.meta.refine_splits, ck.meta.refine_merges, ck.meta.refine_merge_dke});
     return std::move(ck.meta);
   }
 
@@ -63,13 +66,19 @@ class StageAdapter final : public Stage {
     meta.wall_putbacks = st.counters.wall_putbacks;
     meta.migrated = st.counters.migrated;
     meta.rebalances = st.counters.rebalances;
+    if constexpr (requires { s_.refinement_counts(); }) {
+      const auto& c = s_.refinement_counts();  // the same on every rank
+      meta.refine_splits = c.splits;
+      meta.refine_merges = c.merges;
+      meta.refine_merge_dke = c.merge_dke;
+    }
     uwx::write_checkpoint<D>(path, s_.particles(), meta, comm_);
   }
 
   std::vector<std::unique_ptr<Table>> tables(const std::string& out_dir, bool restarted) override {
     std::vector<std::unique_ptr<Table>> t;
     constexpr bool shock = requires(const S& s) {
-      s.energy();
+      s.energy().chemical_total;
     };
     if constexpr (shock) {
       if (cfg_.transition.enabled) {
@@ -90,6 +99,7 @@ class StageAdapter final : public Stage {
     if constexpr (shock) {
       if (cfg_.energy_csv) t.push_back(std::make_unique<EnergyTable<S>>(s_));
     } else {
+      if (cfg_.energy_csv) t.push_back(std::make_unique<BubbleEnergyTable<S>>(s_));
       if (cfg_.dam_front) t.push_back(std::make_unique<FrontTable<D, S>>(s_, cfg_, comm_));
     }
     if (cfg_.bubble) t.push_back(std::make_unique<BubbleTable<D, S>>(s_, cfg_, comm_));

@@ -401,6 +401,17 @@ uwx_bad_input(refinement_region_outside_domain EDIT "  interval: 0.005" "  inter
   EXPECT "case.yaml:24: refinement.regions[0].hi: is outside the domain along y")
 uwx_bad_input(refinement_sphere_centre_outside EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  regions:\n    - {shape: circle, centre: [1.5, 0.5], radius: 0.2}"
   EXPECT "case.yaml:24: refinement.regions[0].centre: is outside the domain along x")
+uwx_bad_input(refinement_interface_without_gas EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  interface: {width: 0.1}"
+  EXPECT "case.yaml:23: refinement.interface: needs a gas and a liquid material in the fill")
+# A water block with a bubble of air in it (lines 13, 16, 19 added): refinement from line 25.
+uwx_bad_input(refinement_interface_deeper_than_max EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  max_level: 2\n  interface: {level: 3, width: 0.1}"
+  EXPECT "case.yaml:27: refinement.interface.level: is deeper than refinement.max_level (2)")
+uwx_bad_input(refinement_interface_width_not_positive EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  interface: {level: 2, width: -0.1}"
+  EXPECT "case.yaml:26: refinement.interface.width: expected a positive number in m, got -0.1")
+uwx_bad_input(refinement_interface_narrower_than_a_coarse_support EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  interface: {level: 2, width: 0.05}"
+  EXPECT "case.yaml:26: refinement.interface.width: must be at least the kernel support of a level-1 particle, 0.09 m")
+uwx_bad_input(refinement_interface_width_missing EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  interface: {level: 2}"
+  EXPECT "case.yaml:26: refinement.interface.width: missing required key")
 uwx_bad_input(refinement_split_not_above_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  split: 0.8"
   EXPECT "case.yaml:23: refinement.split")
 uwx_bad_input(refinement_merge_not_below_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  merge: 1.5"

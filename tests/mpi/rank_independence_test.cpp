@@ -212,7 +212,15 @@ TEST(RankIndependence, RefinedDamBreak2DBitwise) {
 
 TEST(RankIndependence, RefinedBubble2DBitwise) {
   // 1000 steps (t = 0.1 s): the water has flowed into the refined circle (43 splits, 1 merge).
-  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedBubble2D, 1000);
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedBubble2D.c_str(),
+                                                                  1000);
+}
+
+TEST(RankIndependence, InterfaceRefinedBubble2DBitwise) {
+  // 600 steps (t = 0.039 s): the zone has followed the wall in (splits), from the interface
+  // points of every rank.
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kInterfaceBubble2D.c_str(),
+                                                                  600);
 }
 
 TEST(RankIndependence, ShockSphere3DBitwise) {

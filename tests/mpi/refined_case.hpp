@@ -4,7 +4,10 @@
 // they enter, merge as they leave, and every pair has its own h_ij (continuity density); and a
 // 2D bubble in a corner, mirror walls all round, whose collapse draws the water into a refined
 // circle (summation density over each level's lattice sites, adapt/level_lattice.hpp; mirror
-// images of children of both levels).
+// images of children of both levels); and the same bubble refined along its interface
+// (`refinement.interface`: the zone moves with the wall, gathered from every rank).
+#include <string>
+
 namespace uwx::test {
 
 inline constexpr const char* kRefinedDamBreak2D = R"(case: dbr
@@ -27,8 +30,8 @@ refinement:
     - {lo: [0.3, 0], hi: [0.5, 0.12], level: 2}
 )";
 
-inline constexpr const char* kRefinedBubble2D = R"(case: rbc
-dimension: 2
+/// The 2D corner bubble of both bubble cases, without its refinement section.
+inline const std::string kBubble2DCase = R"(dimension: 2
 domain:
   lo: [0, 0]
   hi: [0.8, 0.8]
@@ -47,11 +50,19 @@ physics:
   interface_sharpness: 0.0
 time: {end: 0.2}
 decomposition: {rebalance_every: 10}
-refinement:
+)";
+
+inline const std::string kRefinedBubble2D = "case: rbc\n" + kBubble2DCase + R"(refinement:
   max_level: 2
   buffer: 0.5
   regions:
     - {shape: circle, centre: [0, 0], radius: 0.15, level: 2}
+)";
+
+inline const std::string kInterfaceBubble2D = "case: rbi\n" + kBubble2DCase + R"(refinement:
+  max_level: 2
+  buffer: 0.5
+  interface: {level: 2, width: 0.06}
 )";
 
 }  // namespace uwx::test

@@ -263,7 +263,11 @@ TEST(Restart, RefinedDamBreak2DBitwise) {
 }
 
 TEST(Restart, RefinedBubble2DBitwise) {
-  expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kRefinedBubble2D, 900, 451);
+  expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kRefinedBubble2D.c_str(), 900, 451);
+}
+
+TEST(Restart, InterfaceRefinedBubble2DBitwise) {
+  expect_bitwise_restart<2, WendlandC2Kernel<2>>(test::kInterfaceBubble2D.c_str(), 600, 301);
 }
 
 TEST(Restart, Box3DRebalancingBitwise) {

@@ -107,6 +107,9 @@ CheckpointMeta sample_meta() {
   m.wall_putbacks = 5;
   m.migrated = 6;
   m.rebalances = 7;
+  m.refine_splits = 8;
+  m.refine_merges = 9;
+  m.refine_merge_dke = -1.0 / 3.0;
   m.next_out = 0.35;
   m.next_diag = 0.305;
   m.output_interval = 0.05;
@@ -142,6 +145,9 @@ void round_trip(std::uint64_t n) {
   EXPECT_EQ(m.wall_putbacks, meta.wall_putbacks);
   EXPECT_EQ(m.migrated, meta.migrated);
   EXPECT_EQ(m.rebalances, meta.rebalances);
+  EXPECT_EQ(m.refine_splits, meta.refine_splits);
+  EXPECT_EQ(m.refine_merges, meta.refine_merges);
+  EXPECT_EQ(m.refine_merge_dke, meta.refine_merge_dke);
   EXPECT_EQ(m.next_out, meta.next_out);
   EXPECT_EQ(m.next_diag, meta.next_diag);
   EXPECT_EQ(m.output_interval, meta.output_interval);
