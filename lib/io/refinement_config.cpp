@@ -82,10 +82,6 @@ void read_refinement(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     r.fail(cf, "refinement", "is for the bubble stage (the shock stage's h follows its density)");
   const int D = c.dimension;
   if (D < 2) r.fail(cf, "refinement", "needs dimension 2 or 3");
-  if (c.scheme == TimeScheme::position_verlet)
-    r.fail(cf, "refinement",
-           "needs time.scheme: predictor_corrector (the particle shift at the "
-           "level interfaces follows its corrector)");
   a.max_level = static_cast<int>(integer(r, f, "refinement", "max_level"));
   const double two_d = std::ldexp(1.0, D);
   a.split = number_or(r, f, "refinement", "split", std::sqrt(two_d));

@@ -123,9 +123,10 @@ class BubbleTable : public Table {
  public:
   using K = typename S::KernelType;
   // The colour field is smoothed at h = 2 dx: the SPH h = 1.2 dx leaves ripples of the
-  // particle lattice in the 0.5 contour that add about 1 % to its length.
+  // particle lattice in the 0.5 contour that add about 1 % to its length. dx is the spacing
+  // at the wall: refined along the interface (`refinement.interface`), its level's.
   BubbleTable(const S& s, const CaseConfig& cfg, MPI_Comm comm)
-      : s_(s), cfg_(cfg), comm_(comm), colour_kernel_(2.0 * cfg.spacing) {
+      : s_(s), cfg_(cfg), comm_(comm), dx_(wall_spacing(cfg)), colour_kernel_(2.0 * dx_) {
     for (const int face : cfg.bubble_symmetry)  // output.bubble_symmetry: faces -> planes
       planes_.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
   }
@@ -141,7 +142,7 @@ class BubbleTable : public Table {
   std::vector<double> row() override {
     // Colour-field grid at half the particle spacing.
     const BubbleMetrics b =
-        measure_bubble(s_.particles(), colour_kernel_, 0.5 * cfg_.spacing, comm_, planes_);
+        measure_bubble(s_.particles(), colour_kernel_, 0.5 * dx_, comm_, planes_);
     std::vector<double> r{s_.time(), b.volume, b.radius_equiv};
     for (int d = 0; d < D; ++d) r.push_back(b.centroid[d]);
     for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) r.push_back(x);
@@ -174,9 +175,15 @@ class BubbleTable : public Table {
   }
 
  private:
+  static double wall_spacing(const CaseConfig& c) {
+    const RefineInterface& q = c.refinement.at_interface;
+    return q.enabled ? std::ldexp(c.spacing, -q.level) : c.spacing;
+  }
+
   const S& s_;
   const CaseConfig& cfg_;
   MPI_Comm comm_;
+  double dx_;
   K colour_kernel_;
   std::vector<MirrorPlane> planes_;
   ReboundWatch rebound_;
