@@ -2,9 +2,9 @@
 // The distance of a place to the gas-liquid interface, for `refinement.interface` (docs/theory.md
 // "Adaptive resolution"): for a liquid particle the distance to the nearest gas particle, for a
 // gas particle the distance to the nearest "wall" liquid particle, one with a gas particle within
-// its kernel support. Both point sets are gathered from every rank at each refinement pass (the
-// interface of a bubble is a surface: its particles are few against the volume's), so that the
-// distance is exact and a particle's refinement does not depend on which rank holds what.
+// its kernel support. Both point sets are gathered from every rank at each refinement pass (all
+// the gas, and the wall liquid, a surface), so that the distance is exact and a particle's
+// refinement does not depend on which rank holds what.
 //
 // The nearest point comes from a k-d tree. Its answer does not depend on the tree's shape, so not
 // on the order in which the ranks' points arrive: a subtree is skipped only when the squared
