@@ -13,9 +13,9 @@
 // merge's level is taken half a band closer to the region than the split's, so that a particle on a
 // band's edge does not split and merge in turn. `refinement.interface` is one more region, the
 // places within `width` of the gas-liquid interface (adapt/interface_distance.hpp), which moves
-// with it; a gas particle in it keeps its level however much it is compressed, so that the gas
-// next to the liquid stays as fine as the liquid (a merged particle would be counted by its
-// level, as 2^D sites of a cell it no longer fills).
+// with it; a particle in it does not merge by volume, so that a gas compressed next to the
+// liquid stays as fine as the liquid (a merged particle would be counted by its level, as 2^D
+// sites of a cell it no longer fills).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,10 +46,10 @@ inline constexpr double kNoInterface = std::numeric_limits<double>::infinity();
 template <int D>
 struct RefineRule {
   const RefinementConfig* cfg = nullptr;
-  double v0 = 0.0;               ///< volume of a level-0 particle at rest [m^D]
-  double dx0 = 0.0;              ///< lattice spacing of level 0 [m]
-  double reach0 = 0.0;           ///< the farthest a level-0 particle meets another level's [m]
-  double support0 = 0.0;         ///< kernel support K h_0 of a level-0 particle [m]
+  double v0 = 0.0;        ///< volume of a level-0 particle at rest [m^D]
+  double dx0 = 0.0;       ///< lattice spacing of level 0 [m]
+  double reach0 = 0.0;    ///< the farthest a level-0 particle meets another level's [m]
+  double support0 = 0.0;  ///< kernel support K h_0 of a level-0 particle [m]
 
   /// The level of volume v0 / 2^(D L).
   double level_volume(int level) const { return std::ldexp(v0, -D * level); }
