@@ -98,38 +98,19 @@ class NearestPoint {
   std::vector<double> split_;
 };
 
-/// Every rank's points, in rank order (collective).
-template <int D>
-std::vector<Vec<D>> gather_points(const std::vector<Vec<D>>& mine, MPI_Comm comm) {
+/// Every rank's values, in rank order (collective): the bytes of a contiguous array of
+/// fixed-size values (ids, positions), as decomp/ordered_sum.hpp sends its entries.
+template <class T>
+std::vector<T> gather_all(const std::vector<T>& mine, MPI_Comm comm) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
-  const int n = static_cast<int>(mine.size()) * D;
+  const int bytes = static_cast<int>(mine.size() * sizeof(T));
   std::vector<int> count(ranks), offset(ranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
+  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
   for (int r = 1; r < ranks; ++r) offset[r] = offset[r - 1] + count[r - 1];
-  std::vector<double> flat(mine.size() * D), all(offset.back() + count.back());
-  for (std::size_t i = 0; i < mine.size(); ++i)
-    for (int d = 0; d < D; ++d) flat[i * D + d] = mine[i][d];
-  MPI_Allgatherv(flat.data(), n, MPI_DOUBLE, all.data(), count.data(), offset.data(), MPI_DOUBLE,
+  std::vector<T> all((offset.back() + count.back()) / sizeof(T));
+  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), count.data(), offset.data(), MPI_BYTE,
                  comm);
-  std::vector<Vec<D>> p(all.size() / D);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int d = 0; d < D; ++d) p[i][d] = all[i * D + d];
-  return p;
-}
-
-/// Every rank's ids, in rank order (collective).
-inline std::vector<std::uint64_t> gather_ids(const std::vector<std::uint64_t>& mine,
-                                             MPI_Comm comm) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> count(ranks), offset(ranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < ranks; ++r) offset[r] = offset[r - 1] + count[r - 1];
-  std::vector<std::uint64_t> all(offset.back() + count.back());
-  MPI_Allgatherv(mine.data(), n, MPI_UINT64_T, all.data(), count.data(), offset.data(),
-                 MPI_UINT64_T, comm);
   return all;
 }
 
@@ -146,14 +127,14 @@ class InterfaceDistance {
     std::vector<Vec<D>> mine;
     for (std::size_t i = 0; i < ps.n_owned; ++i)
       if (ps.phase[i] == gas) mine.push_back(ps.x[i]);
-    gas_ = NearestPoint<D>(gather_points<D>(mine, comm));
+    gas_ = NearestPoint<D>(gather_all(mine, comm));
     mine.clear();
     for (std::size_t i = 0; i < ps.n_owned; ++i) {
       if (ps.phase[i] == gas) continue;
       const double k = std::ldexp(support0, -level_of(ps.id[i]));
       if (gas_.distance2(ps.x[i], k * k) < k * k) mine.push_back(ps.x[i]);
     }
-    wall_ = NearestPoint<D>(gather_points<D>(mine, comm));
+    wall_ = NearestPoint<D>(gather_all(mine, comm));
   }
 
   /// The distance from x, a particle of phase `phase`, to the interface [m]; infinite beyond

@@ -79,7 +79,7 @@ void BubbleStage<D, Kernel>::init_particles() {
       id = adapt::parent_id(id);
       split.push_back(id);
     }
-  split = adapt::gather_ids(split, comm_);
+  split = adapt::gather_all(split, comm_);
   std::sort(split.begin(), split.end());
   split.erase(std::unique(split.begin(), split.end()), split.end());
   ps_.clear_ghosts();
