@@ -1017,7 +1017,8 @@ const std::vector<KeySpec> kSchema{
      .default_text = "none",
      .help = "Refine the particles near the gas-liquid interface (below): the region follows "
              "the interface as it moves, with bands of the coarser levels around it. Needs a "
-             "gas and a liquid."},
+             "gas and a liquid. A zone of more than 2·10⁹ particles at the start (2 `width` × "
+             "the gas fills' surface at the level's spacing) is refused."},
     {.key = "refinement.interface.level",
      .section = "refinement",
      .type = KeyType::integer,

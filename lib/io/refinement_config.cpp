@@ -70,6 +70,24 @@ double region_particles(const RefineRegion& q, const CaseConfig& c) {
   return vol / std::pow(c.spacing / std::ldexp(1.0, q.level), D);
 }
 
+/// The particles the interface's zone holds at the start, at most: twice `width` times the
+/// area of the gas fills' surfaces (a circle's perimeter, a sphere's or block's surface) at the
+/// zone level's spacing (its bands add less than the zone per level, as for the regions).
+double interface_particles(const RefineInterface& q, const CaseConfig& c) {
+  const int D = c.dimension;
+  double area = 0.0;
+  for (const FillConfig& f : c.fill) {
+    if (c.materials[f.material_index].phase != MaterialPhase::gas) continue;
+    if (f.shape != FillShape::block) {
+      area += D == 2 ? 2 * M_PI * f.radius : 4 * M_PI * f.radius * f.radius;
+      continue;
+    }
+    const double a = f.hi[0] - f.lo[0], b = f.hi[1] - f.lo[1], h = D == 3 ? f.hi[2] - f.lo[2] : 0;
+    area += D == 2 ? 2 * (a + b) : 2 * (a * b + b * h + h * a);
+  }
+  return 2 * q.width * area / std::pow(c.spacing / std::ldexp(1.0, q.level), D);
+}
+
 }  // namespace
 
 void read_refinement(YamlReader& r, YAML::Node& root, CaseConfig& c) {
@@ -122,6 +140,10 @@ void read_refinement(YamlReader& r, YAML::Node& root, CaseConfig& c) {
              "must be at least the kernel support of a level-" + std::to_string(q.level - 1) +
                  " particle, " + fmt_g(coarse) +
                  " m, or the coarser particles' kernels reach across the interface");
+    if (interface_particles(q, c) > 2e9)
+      r.fail(cg, "refinement.interface",
+             "gives more than 2e9 particles at its level (check the width, the units and the "
+             "level)");
   }
   if (!r.has(f, "regions")) return;
   YAML::Node list = r.get_sequence(f, "refinement", "regions");

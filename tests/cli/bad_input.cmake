@@ -412,6 +412,8 @@ uwx_bad_input(refinement_interface_narrower_than_a_coarse_support EDIT "    soun
   EXPECT "case.yaml:26: refinement.interface.width: must be at least the kernel support of a level-1 particle, 0.09 m")
 uwx_bad_input(refinement_interface_width_missing EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  interface: {level: 2}"
   EXPECT "case.yaml:26: refinement.interface.width: missing required key")
+uwx_bad_input(refinement_interface_too_many_particles EDIT "    sound_speed: 20" "    sound_speed: 20\n  air: {phase: gas, density: 1, eos: polytropic, pressure: 1.0e5, exponent: 1.4}" EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: air, shape: circle, centre: [0.25, 0.25], radius: 0.1}" EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation" EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  max_level: 7\n  interface: {level: 7, width: 1000}"
+  EXPECT "case.yaml:27: refinement.interface: gives more than 2e9 particles at its level")
 uwx_bad_input(refinement_split_not_above_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  split: 0.8"
   EXPECT "case.yaml:23: refinement.split")
 uwx_bad_input(refinement_merge_not_below_one EDIT "  interval: 0.005" "  interval: 0.005\nrefinement:\n  merge: 1.5"
