@@ -20,10 +20,10 @@ struct IdValues {
   std::array<double, K> v;
 };
 
-/// The sums of K values over the entries of every rank, in increasing id (collective; the
-/// result is the same on every rank). Ids must be unique over the ranks.
+/// Every rank's entries, gathered on every rank and sorted by increasing id (collective). Ids
+/// must be unique over the ranks.
 template <int K>
-std::array<double, K> ordered_sum(std::vector<IdValues<K>> mine, MPI_Comm comm) {
+std::vector<IdValues<K>> gather_by_id(std::vector<IdValues<K>> mine, MPI_Comm comm) {
   int size = 1;
   MPI_Comm_size(comm, &size);
   std::vector<IdValues<K>> all;
@@ -43,8 +43,15 @@ std::array<double, K> ordered_sum(std::vector<IdValues<K>> mine, MPI_Comm comm) 
                    comm);
   }
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  return all;
+}
+
+/// The sums of K values over the entries of every rank, in increasing id (collective; the
+/// result is the same on every rank). Ids must be unique over the ranks.
+template <int K>
+std::array<double, K> ordered_sum(std::vector<IdValues<K>> mine, MPI_Comm comm) {
   std::array<double, K> s{};
-  for (const auto& e : all)
+  for (const auto& e : gather_by_id<K>(std::move(mine), comm))
     for (int k = 0; k < K; ++k) s[k] += e.v[k];
   return s;
 }

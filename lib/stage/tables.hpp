@@ -3,7 +3,7 @@
 // front), energy.csv (the shock stage's energy budget), gauges.csv (pressure probes),
 // bubble.csv (the bubble's volume, centroid, shape and gas pressure; with time.stop_at:
 // rebound it ends the run) and transition.csv (the shock stage's hand-over watch; it ends the
-// run when the transition fires and writes transition.json).
+// run when the transition fires and writes transition.json, and in 1D transition_profile.csv).
 #include <fmt/core.h>
 #include <mpi.h>
 
@@ -20,6 +20,7 @@
 #include "diag/gas_state.hpp"
 #include "diag/gauges.hpp"
 #include "diag/rebound.hpp"
+#include "diag/transition_profile.hpp"
 #include "io/case_config.hpp"
 #include "io/csv.hpp"
 #include "io/log.hpp"
@@ -198,7 +199,12 @@ class TransitionTable : public Table {
   /// moved them).
   TransitionTable(const S& s, const ParticleSet<D>& initial, const CaseConfig& cfg,
                   std::string out_dir, MPI_Comm comm)
-      : s_(s), watch_(cfg, initial, comm), out_dir_(std::move(out_dir)), comm_(comm) {
+      : s_(s),
+        watch_(cfg, initial, comm),
+        out_dir_(std::move(out_dir)),
+        comm_(comm),
+        geometry_(D == 1 ? cfg.geometry : Geometry::planar),
+        symmetry_(cfg.transition.symmetry) {
     watch_.check(s.time(), s.particles());
     log_line(comm, fmt::format("uwx: transition watch: charge {:.6g} kg (symmetry {:g}) at depth "
                                "{:g} m, K1 = {:.6g}, tolerance {:g}",
@@ -214,16 +220,40 @@ class TransitionTable : public Table {
     const bubble::BubbleSizing& b = *watch_.sizing();
     const std::string json = (std::filesystem::path(out_dir_) / "transition.json").string();
     write_text_file(json, bubble::transition_json(b), comm_);
-    return "uwx: step " + std::to_string(s_.steps()) + ": " + bubble::transition_summary(b) +
-           "; the shock stage ends (" + json + ")";
+    std::string line = fmt::format("uwx: step {}: {}; the shock stage ends ({})", s_.steps(),
+                                   bubble::transition_summary(b), json);
+    if constexpr (D == 1) line = fmt::format("{}\n{}", line, write_profile(b));
+    return line;
   }
   const std::optional<bubble::BubbleSizing>& sizing() const { return watch_.sizing(); }
 
  private:
+  /// transition_profile.csv (diag/transition_profile.hpp), and the log line of the energy at t*
+  /// as fractions of the chemical energy released (collective).
+  std::string write_profile(const bubble::BubbleSizing& b) const {
+    const std::filesystem::path path = std::filesystem::path(out_dir_) / "transition_profile.csv";
+    TransitionEnergy e;
+    write_transition_profile(path.string(),
+                             transition_profile<D>(s_.particles(), geometry_, comm_, e), comm_);
+    const double chemical = s_.energy().chemical_released;
+    const double symmetry = symmetry_;  // the energies are the modelled part's
+    const auto pct = [&](double x) { return 100.0 * x / chemical; };
+    return fmt::format(
+        "uwx: energy at t* of the {:.6g} J released: products {:.1f} % internal + {:.1f} % "
+        "kinetic, water {:.1f} % internal + {:.1f} % kinetic (sum {:.2f} %); the bubble energy "
+        "at Rmax, P_ref (4/3) pi Rmax^3 = {:.6g} J, is {:.1f} % ({})",
+        chemical * symmetry, pct(e.products_internal), pct(e.products_kinetic),
+        pct(e.water_internal), pct(e.water_kinetic), pct(e.total()),
+        bubble_energy(b.r_max_used, b.p_ref),
+        100 * bubble_energy(b.r_max_used, b.p_ref) / (chemical * symmetry), path.string());
+  }
+
   const S& s_;
   TransitionWatch<D> watch_;
   std::string out_dir_;
   MPI_Comm comm_;
+  Geometry geometry_;
+  double symmetry_;
 };
 
 }  // namespace uwx

@@ -22,6 +22,7 @@
 #include "../unit/mpi_temp_dir.hpp"
 #include "bubble/empirical.hpp"
 #include "bubble/rayleigh_plesset.hpp"
+#include "eos/jwl.hpp"
 #include "io/case_config.hpp"
 #include "io/csv.hpp"
 #include "io/yaml_reader.hpp"
@@ -82,6 +83,51 @@ RunSummary run_ci(const testing::TempDir& dir, const std::vector<std::string>& s
   return s;
 }
 
+/// transition_profile.csv, the shock stage's state at t* (diag/transition_profile.hpp): the
+/// particles in order of radius (sorted: two water particles next to the products have
+/// crossed by t*), the products inside the water, their shell masses the charge's
+/// W (each shell's m r^2 is kept constant), and the energies at t* the chemical energy released
+/// (the shock stage's energy drift) — what a bubble stage started at t* would map.
+void check_transition_profile(const std::string& path, const bubble::BubbleSizing& b) {
+  const auto r_phase = read_csv_columns(path, 0, 1, MPI_COMM_WORLD);
+  const auto mass_e = read_csv_columns(path, 2, 5, MPI_COMM_WORLD);
+  const auto p_v = read_csv_columns(path, 4, 6, MPI_COMM_WORLD);
+  ASSERT_GT(r_phase.size(), 100u);
+  ASSERT_EQ(mass_e.size(), r_phase.size());
+  double products = 0, energy = 0, r_products = 0;
+  bool ordered = true, products_inside = true, water_seen = false;
+  for (std::size_t k = 0; k < r_phase.size(); ++k) {
+    const auto [r, phase] = r_phase[k];
+    const auto [m, e] = mass_e[k];
+    const double v = p_v[k].second;
+    if (k > 0) ordered = ordered && r >= r_phase[k - 1].first;
+    const bool gas = phase == 1.0;
+    products_inside = products_inside && !(gas && water_seen);
+    water_seen = water_seen || !gas;
+    if (gas) {
+      products += m;
+      r_products = r;
+    }
+    energy += m * (e + 0.5 * v * v);
+  }
+  EXPECT_TRUE(ordered) << "the rows are not sorted by radius";
+  EXPECT_TRUE(products_inside) << "water inside the products";
+  EXPECT_NEAR(products / b.state.w, 1.0, 1e-9);
+  // The outermost products particle lies within a spacing of R0 = (3V/4 pi)^(1/3).
+  EXPECT_NEAR(r_products / b.r0, 1.0, 0.05);
+  const double chemical = b.state.w * JwlEos{}.e0;  // the charge is the JWL defaults' TNT
+  if (testing::comm_rank() == 0)
+    std::printf(
+        "transition_profile.csv: %zu rows, products %.6g kg (W %.6g), outermost at %.4f m "
+        "(R0 %.4f), energy %.6g J (%.6f of W e0)\n",
+        r_phase.size(), products, b.state.w, r_products, b.r0, energy, energy / chemical);
+  // Physics: the shock stage conserves the charge's energy (2e-4 at dx = 1 mm, docs/theory.md
+  // "1D cylinder and sphere"), so the profile holds what the detonation released, within 1e-3;
+  // regression: measured -1.61e-4 at this resolution.
+  EXPECT_NEAR(energy / chemical, 1.0, 1e-3);
+  EXPECT_NEAR(energy / chemical - 1.0, -1.61e-4, 1.6e-4);
+}
+
 }  // namespace
 
 TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) {
@@ -94,6 +140,7 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   EXPECT_TRUE(std::filesystem::exists(dir / "out/transition.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/tnt55g_ci_shock.xmf"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/tnt55g_ci.xmf"));
+  check_transition_profile((dir / "out/transition_profile.csv").string(), b);
   ASSERT_GT(t.size(), 10u);
   // bubble.csv describes the whole bubble (output.bubble_symmetry: the quarter and its three
   // mirror images): its first volume is the sphere of Rmax, to the lattice's resolution
