@@ -124,8 +124,10 @@ void read_refinement(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     const YAML::Node& cg = g;
     RefineInterface& q = a.at_interface;
     q.enabled = true;
-    if (!c.has_gas() || !c.multiphase())
-      r.fail(cg, "refinement.interface", "needs a gas and a liquid material in the fill");
+    // An explosion case's bubble is filled with charge.gas when its bubble stage starts.
+    if (!r.has(root, "charge") && (!c.has_gas() || !c.multiphase()))
+      r.fail(cg, "refinement.interface",
+             "needs a gas and a liquid material in the fill (or a charge: section)");
     q.level = static_cast<int>(integer_or(r, g, "refinement.interface", "level", a.max_level));
     if (q.level > a.max_level)
       r.fail(cg["level"], "refinement.interface.level",
