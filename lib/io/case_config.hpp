@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,10 @@
 #include "eos/mie_gruneisen.hpp"
 #include "eos/polytropic_gas.hpp"
 #include "kernel/kernel.hpp"
+
+namespace uwx::bubble {
+struct RadialProfile;
+}
 
 namespace uwx {
 
@@ -92,6 +97,9 @@ struct FillConfig {
   InnerPressure inner_pressure = InnerPressure::equilibrium;
   /// sphere: the liquid around it starts in the pressure field of a bubble at rest (Rayleigh)
   bool rayleigh_pressure = false;
+  /// sphere: the sphere and the liquid around it start in this radial state about the centre
+  /// (an explosion's bubble stage from the transition, charge.bubble_start: transition)
+  std::shared_ptr<const bubble::RadialProfile> profile;
   int line = 0;  ///< line in the case file, for messages
 };
 
@@ -158,6 +166,9 @@ struct ChargeConfig {
   std::array<double, 3> centre{0, 0, 0};  ///< bubble centre in the bubble-stage domain [m]
   std::string gas;                        ///< the gas material the bubble is filled with
   int gas_index = -1;
+  /// charge.bubble_start: the bubble stage starts at the sized maximum, at rest (false), or at
+  /// the transition t*, from the shock stage's state (true; diag/transition_profile.hpp).
+  bool start_at_transition = false;
   /// The shock stage's numerics (charge.shock; stage/charge_cases.cpp builds the case).
   long shock_shells = 40;  ///< shells across the charge radius
   KernelType shock_kernel = KernelType::gaussian;

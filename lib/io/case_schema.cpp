@@ -732,6 +732,16 @@ const std::vector<KeySpec> kSchema{
      .choices = "keller_miksis|rayleigh_plesset|empirical|mean",
      .dflt_choice = "keller_miksis",
      .help = "As `transition.rmax`."},
+    {.key = "charge.bubble_start",
+     .section = "charge",
+     .type = KeyType::choice,
+     .choices = "rmax|transition",
+     .dflt_choice = "rmax",
+     .help = "Where the bubble stage starts: `rmax`, the sized bubble at its maximum at rest (the "
+             "thesis's §2.6); `transition`, at t* from the shock stage's state "
+             "(transition_profile.csv mapped onto the particles: the bubble of radius R0 grows "
+             "in the bubble stage; the charge region must be refined, `refinement.regions`). "
+             "Experimental: the expansion is not validated yet."},
     {.key = "charge.shock",
      .section = "charge",
      .type = KeyType::map,

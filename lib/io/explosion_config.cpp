@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -122,8 +123,8 @@ void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   tc.water_sound_speed = reference_sound_speed(*water);
 }
 
-/// charge: {mass, centre, gas, tolerance, k1, rmax, shock: {...}} (optional; a bubble-stage case
-/// in 2D or 3D).
+/// charge: {mass, centre, gas, tolerance, k1, rmax, bubble_start, shock: {...}} (optional; a
+/// bubble-stage case in 2D or 3D).
 void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (!r.has(root, "charge")) return;
   const YAML::Node& croot = root;
@@ -151,6 +152,45 @@ void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (c.materials[ch.gas_index].phase != MaterialPhase::gas)
     r.fail(cq["gas"], "charge.gas", "material \"" + ch.gas + "\" is not phase: gas");
   read_criterion(r, q, "charge", ch.transition);
+  ch.start_at_transition = choice(r, q, "charge", "bubble_start") == "transition";
+  if (ch.start_at_transition && c.materials[ch.gas_index].eos != EosType::polytropic)
+    r.fail(cq["bubble_start"], "charge.bubble_start",
+           "transition needs the gas material \"" + ch.gas +
+               "\" to be eos: polytropic (its law p = P0 (rho/rho0)^kappa is set from the "
+               "transition state)");
+  if (ch.start_at_transition && c.dimension != 3)
+    r.fail(cq["bubble_start"], "charge.bubble_start",
+           "transition maps the 1D spherical state onto a 3D bubble stage (dimension: 3)");
+  if (ch.start_at_transition) {
+    // The bubble starts at R0, a little larger than the charge (R0 = 1.67 charge radii for
+    // TNT, docs/validation.md "Transition point"): the lattice at the centre must resolve it.
+    int level = 0;
+    for (const RefineRegion& q : c.refinement.regions) {
+      double d2 = 0.0;
+      for (int d = 0; d < c.dimension; ++d) {
+        const double o = ch.centre[d] - q.centre[d];
+        d2 += o * o;
+      }
+      bool in = q.shape == FillShape::block;
+      for (int d = 0; in && d < c.dimension; ++d)
+        in = ch.centre[d] >= q.lo[d] && ch.centre[d] <= q.hi[d];
+      if (in || (q.shape != FillShape::block && d2 <= q.radius * q.radius))
+        level = std::max(level, q.level);
+    }
+    if (c.refinement.at_interface.enabled) level = std::max(level, c.refinement.at_interface.level);
+    const double finest = std::ldexp(c.spacing, -level);
+    const double radius = std::cbrt(3.0 * ch.mass / (4.0 * std::numbers::pi * JwlEos{}.rho0));
+    if (finest > 0.5 * radius)
+      r.fail(
+          cq["bubble_start"], "charge.bubble_start",
+          "transition needs the charge's region refined to a spacing of half the charge "
+          "radius (" +
+              fmt_g(0.5 * radius) + " m) or finer, R0/6 (" + fmt_g(1.67 * radius / 6) +
+              " m) for a resolved start; the spacing at charge.centre is " + fmt_g(finest) +
+              " m (refinement.regions: a sphere about the centre, its level " +
+              std::to_string(static_cast<int>(std::ceil(std::log2(c.spacing / (0.5 * radius))))) +
+              " or more)");
+  }
   read_charge_water(r, cq, c);
   YAML::Node s = r.get_map(q, "charge", "shock", true);
   const std::string sp = "charge.shock";

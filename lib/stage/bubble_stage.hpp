@@ -108,6 +108,13 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   template <class SetState>
   void add_rayleigh_pressure(const FillConfig& f, const std::vector<std::size_t>& block,
                              const std::vector<Vec<D>>& tops, const SetState& set_state);
+  /// fill entry f with a profile (charge.bubble_start: transition): its gas and the liquid of
+  /// the block around it start in the profile's radial state, averaged over each particle.
+  template <class SetState>
+  void add_profile_state(const FillConfig& f, const std::vector<std::size_t>& block,
+                         const SetState& set_state);
+  /// The fill block that holds point c (cfg_.fill.size(): none).
+  std::size_t block_holding(const std::array<double, 3>& c) const;
   // The stage's hooks (stage/stage_core.hpp); the pair passes are flattened (for_each_owned).
   double lattice_volume() const;  ///< volume of a level-0 particle at rest
   /// The fill of init_particles, the sites with ids in `split` (sorted) refined as well.

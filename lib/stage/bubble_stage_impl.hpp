@@ -8,10 +8,14 @@
 #include <numeric>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
 #include "adapt/level_lattice.hpp"
+#include "bubble/radial_profile.hpp"
 #include "core/dispatch.hpp"
 #include "eos/cavitation.hpp"
+#include "io/config_error.hpp"
+#include "io/format_double.hpp"
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
 #include "kernel/lattice_sum.hpp"
@@ -138,6 +142,7 @@ void BubbleStage<D, Kernel>::fill_particles(const std::vector<std::uint64_t>& sp
         set_state(i, f.material_index, p_h);
       }
       if (f.rayleigh_pressure) add_rayleigh_pressure(f, block, tops, set_state);
+      if (f.profile) add_profile_state(f, block, set_state);
       continue;
     }
     // Hydrostatic start: p = rho0 g.(x - x_top), x_top the block corner highest against gravity.
@@ -245,14 +250,7 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
   // makes the pressure continuous all round the interface under gravity, where the bubble's
   // own hydrostatic gradient (rho_in) differs from the liquid's (rho_l).
   const Vec<D> centre = make_vec<D>(f.centre);
-  std::size_t around = cfg_.fill.size();
-  for (std::size_t b = 0; b < cfg_.fill.size() && around == cfg_.fill.size(); ++b) {
-    const FillConfig& fb = cfg_.fill[b];
-    if (fb.shape != FillShape::block) continue;
-    bool in = true;
-    for (int d = 0; d < D; ++d) in = in && f.centre[d] >= fb.lo[d] && f.centre[d] <= fb.hi[d];
-    if (in) around = b;
-  }
+  const std::size_t around = block_holding(f.centre);
   if (around == cfg_.fill.size()) return;  // the config checks that the centre is in a block
   const FillConfig& fb = cfg_.fill[around];
   const int liquid = fb.material_index;
@@ -282,6 +280,88 @@ void BubbleStage<D, Kernel>::add_rayleigh_pressure(const FillConfig& f,
     }
     set_state(i, liquid, p_h);
   }
+}
+
+template <int D, class Kernel>
+std::size_t BubbleStage<D, Kernel>::block_holding(const std::array<double, 3>& c) const {
+  for (std::size_t b = 0; b < cfg_.fill.size(); ++b) {
+    const FillConfig& fb = cfg_.fill[b];
+    if (fb.shape != FillShape::block) continue;
+    bool in = true;
+    for (int d = 0; d < D; ++d) in = in && c[d] >= fb.lo[d] && c[d] <= fb.hi[d];
+    if (in) return b;
+  }
+  return cfg_.fill.size();
+}
+
+template <int D, class Kernel>
+template <class SetState>
+void BubbleStage<D, Kernel>::add_profile_state(const FillConfig& f,
+                                               const std::vector<std::size_t>& block,
+                                               const SetState& set_state) {
+  // The 1D spherical state at t* onto the lattice (bubble/radial_profile.hpp): a particle of
+  // spacing dx at distance r from the centre takes the average over the shells of its phase in
+  // [r - dx/2, r + dx/2] (the gas within R0, the water outside): the gas its density, with the
+  // pressure of its polytropic law at that density (the law through P0 at the mean density
+  // W/V0, charge_cases.cpp); the water its pressure on top of the block's hydrostatic one (the
+  // shock stage's water starts at p = 0), with the density of its Tait law; both their radial
+  // velocity. Mass, momentum and energy of the mapped state against the profile's are logged.
+  const bubble::RadialProfile& q = *f.profile;
+  const Vec<D> centre = make_vec<D>(f.centre);
+  const std::size_t around = block_holding(f.centre);
+  const int gas = f.material_index;
+  const PolytropicGasEos* law = std::get_if<PolytropicGasEos>(&eos_[gas]);
+  if (around == cfg_.fill.size() || law == nullptr)
+    throw std::logic_error("add_profile_state: a polytropic gas in a liquid block");
+  const int liquid = cfg_.fill[around].material_index;
+  const double p_ref_g = reference_state_pressure(eos_[gas]);
+  const double p_ref_l = reference_state_pressure(eos_[liquid]);
+  const double r0 = f.radius;
+  // The part of the sphere the domain models: halved by each face through the centre.
+  double part = 1.0;
+  for (int d = 0; d < D; ++d)
+    if (f.centre[d] == cfg_.lo[d] || f.centre[d] == cfg_.hi[d]) part *= 0.5;
+  double mass[2] = {0, 0}, kinetic[2] = {0, 0}, internal[2] = {0, 0};  // gas, water
+  std::uint64_t count[2] = {0, 0};
+  for (std::size_t i = 0; i < ps_.size(); ++i) {
+    const bool in = ps_.mat[i] == gas;
+    if (!in && (ps_.mat[i] != liquid || block[i] != around)) continue;
+    const Vec<D> d = ps_.x[i] - centre;
+    const double r = d.norm();
+    const double half = 0.5 * std::ldexp(cfg_.spacing, -adapt::level_of(ps_.id[i]));
+    const bubble::RadialProfile::State s =
+        in ? q.average(std::max(0.0, r - half), std::min(r0, r + half), true)
+           : q.average(std::max(r0, r - half), r + half, false);
+    if (in)
+      set_state(i, gas, law->pressure(s.rho) - p_ref_g);
+    else
+      set_state(i, liquid, ps_.p[i] - p_ref_l + s.p);
+    ps_.v[i] = r > 0 ? Vec<D>(s.v / r * d) : Vec<D>::Zero();
+    const int k = in ? 0 : 1;
+    mass[k] += ps_.m[i];
+    kinetic[k] += 0.5 * ps_.m[i] * ps_.v[i].squaredNorm();
+    internal[k] += ps_.m[i] * barotropic_energy(eos_[in ? gas : liquid], ps_.rho[i]);
+    ++count[k];
+  }
+  const std::array<double, 2> qg = q.energies(true), qw = q.energies(false);
+  log_line(comm_,
+           fmt::format(
+               "uwx: the state at t* mapped onto {} gas and {} water particles (the domain holds "
+               "{:g} of "
+               "the sphere; energies of the whole sphere, the profile's in brackets): gas mass "
+               "{:.6g} kg "
+               "({:+.3f} % of the products'), kinetic energy {:.5g} J ({:.5g} J), internal energy "
+               "{:.5g} J on its polytropic law (JWL's {:.5g} J); water kinetic energy {:.5g} J "
+               "({:.5g} J), compression energy {:.5g} J ({:.5g} J)",
+               count[0], count[1], part, mass[0] / part, 100 * (mass[0] / part / q.gas_mass() - 1),
+               kinetic[0] / part, qg[1], internal[0] / part, qg[0], kinetic[1] / part, qw[1],
+               internal[1] / part, qw[0]));
+  if (count[0] == 0)
+    throw ConfigError(
+        cfg_.source + ":" + std::to_string(f.line) +
+        ": charge.bubble_start: transition: no particle lies inside R0 = " + format_double(r0) +
+        " m; refine the charge region (refinement.regions, a spacing of R0/6 "
+        "or finer there)");
 }
 
 template <int D, class Kernel>

@@ -84,7 +84,8 @@ CaseConfig shock_case(const CaseConfig& c) {
   return s;
 }
 
-CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s) {
+CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s,
+                            std::shared_ptr<const bubble::RadialProfile> profile) {
   CaseConfig b = c;
   const ChargeConfig& q = c.charge;
   const double r = s.r_max_used;
@@ -110,8 +111,24 @@ CaseConfig bubble_case_with(const CaseConfig& c, const bubble::BubbleSizing& s) 
   // liquid in the field of the bubble at rest about it.
   fill.inner_pressure = InnerPressure::absolute;
   fill.rayleigh_pressure = c.dimension == 3;
-  b.fill.push_back(fill);
   MaterialConfig& gas = b.materials[q.gas_index];
+  if (q.start_at_transition) {
+    if (!profile) throw std::logic_error("bubble_case_with: the transition start needs a profile");
+    // The bubble of R0 at t*, its gas on the polytropic law through the transition state,
+    // p = P0 (rho / rho0)^kappa, rho0 = W / V0 the products' mean density (the law Keller-Miksis
+    // sizes the bubble with, thesis eq. 2.43); the gas and the water in the state of the shock
+    // stage (BubbleStage::add_profile_state).
+    fill.radius = s.r0;
+    fill.rayleigh_pressure = false;
+    fill.profile = std::move(profile);
+    b.fill.push_back(fill);
+    gas.density = s.state.w / s.state.volume;
+    gas.polytropic.rho0 = gas.density;
+    gas.polytropic.p_ref = s.state.p0;
+    gas.sound_speed = gas.polytropic.sound_speed(gas.polytropic.rho0);
+    return b;
+  }
+  b.fill.push_back(fill);
   if (gas.eos == EosType::polytropic) {
     // p = P(Rmax) (rho/rho0)^kappa (thesis eq. 2.43 in density form).
     gas.polytropic.p_ref = s.p_at_r_max;

@@ -387,14 +387,32 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   const bool restart_bubble =
       restart && read_checkpoint_meta(opt.restart_file, comm).dimension == cfg.dimension;
   std::optional<bubble::BubbleSizing> sizing;
+  // charge.bubble_start: transition: the shock stage's state at t*, which the bubble stage maps.
+  std::shared_ptr<const bubble::RadialProfile> profile;
+  const auto read_profile = [&](const fs::path& dir) {
+    if (cfg.charge.start_at_transition)
+      profile = std::make_shared<const bubble::RadialProfile>(
+          bubble::read_radial_profile((dir / "transition_profile.csv").string(), comm));
+  };
   if (restart_bubble) {
     // The sizing the checkpoint's run wrote next to it; a restart into another folder gets a copy.
-    const fs::path from = fs::path(opt.restart_file).parent_path() / "transition.json";
+    const fs::path dir = fs::path(opt.restart_file).parent_path();
+    const fs::path from = dir / "transition.json";
     const std::string json = from.string();
     sizing = bubble::read_transition_json(json);
+    read_profile(dir);
     std::error_code ec;
-    if (!fs::equivalent(from, out / "transition.json", ec))
+    if (!fs::equivalent(from, out / "transition.json", ec)) {
       write_text_file(out / "transition.json", bubble::transition_json(*sizing), comm);
+      if (cfg.charge.start_at_transition) {
+        int rank = 0;
+        MPI_Comm_rank(comm, &rank);
+        if (rank == 0)
+          fs::copy_file(dir / "transition_profile.csv", out / "transition_profile.csv",
+                        fs::copy_options::overwrite_existing);
+        MPI_Barrier(comm);
+      }
+    }
     log_line(comm, fmt::format("uwx: restart in stage 2 of 2, the bubble stage: Rmax = {:.4g} m, "
                                "gas at P(Rmax) = {:.5g} Pa from {}",
                                sizing->r_max_used, sizing->p_at_r_max, json));
@@ -415,14 +433,22 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
           "products' pressure never came within {:g} of the K1 law; see {})",
           first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string()));
     sizing = first.transition;
-    log_line(comm, fmt::format("uwx: stage 2 of 2: the bubble stage, because the transition fired "
-                               "at t* = {:.4g} s: a bubble of Rmax = {:.4g} m at rest, gas at "
-                               "P(Rmax) = {:.5g} Pa; its t = 0 is t* + {:.4g} s after the "
-                               "detonation (the time to Rmax)",
-                               sizing->state.t, sizing->r_max_used, sizing->p_at_r_max,
-                               sizing->time_to_r_max()));
+    read_profile(out);
+    if (profile)
+      log_line(comm, fmt::format("uwx: stage 2 of 2: the bubble stage, because the transition "
+                                 "fired at t* = {:.4g} s: from the shock stage's state "
+                                 "(transition_profile.csv), a bubble of R0 = {:.4g} m, gas at "
+                                 "P0 = {:.5g} Pa on average; its t = 0 is t* after the detonation",
+                                 sizing->state.t, sizing->r0, sizing->state.p0));
+    else
+      log_line(comm, fmt::format("uwx: stage 2 of 2: the bubble stage, because the transition "
+                                 "fired at t* = {:.4g} s: a bubble of Rmax = {:.4g} m at rest, gas "
+                                 "at P(Rmax) = {:.5g} Pa; its t = 0 is t* + {:.4g} s after the "
+                                 "detonation (the time to Rmax)",
+                                 sizing->state.t, sizing->r_max_used, sizing->p_at_r_max,
+                                 sizing->time_to_r_max()));
   }
-  const CaseConfig bubble_case = bubble_case_with(cfg, *sizing);
+  const CaseConfig bubble_case = bubble_case_with(cfg, *sizing, profile);
   RunOptions bubble_opt = opt;
   if (!restart_bubble) bubble_opt.restart_file.clear();  // the bubble stage starts afresh
   RunSummary second = run_one(bubble_case, bubble_opt, comm);

@@ -460,6 +460,38 @@ uwx_bad_input(cavitation_default_of_an_explosion_above_the_background EDIT "    
   EXPECT "case.yaml:11: materials.water: the cavitation cut-off of an explosion case (cavitation_pressure, default 2339 Pa) is not below the material's background_pressure (0 Pa)")
 uwx_bad_input(inner_pressure_unknown EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: water, shape: circle, centre: [0.2, 0.2], radius: 0.1, inner_pressure: hydrostatic}"
   EXPECT "case.yaml:15: fill[1].inner_pressure: expected one of equilibrium, absolute, got \"hydrostatic\"")
+uwx_bad_input(charge_bubble_start_gas_not_polytropic EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, sound_speed: 30, gamma: 1.25}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas\n  bubble_start: transition"
+  EXPECT "case.yaml:27: charge.bubble_start: transition needs the gas material \"gas\" to be eos: polytropic")
+uwx_bad_input(charge_bubble_start_in_2d EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "  interval: 0.005" "  interval: 0.005\ncharge:\n  mass: 0.055\n  centre: [0.5, 0.5]\n  gas: gas\n  bubble_start: transition"
+  EXPECT "case.yaml:27: charge.bubble_start: transition maps the 1D spherical state onto a 3D bubble stage (dimension: 3)")
+uwx_bad_input(charge_bubble_start_unresolved YAML [=[case: tiny3
+dimension: 3
+domain:
+  lo: [0.0, 0.0, 0.0]
+  hi: [1.0, 1.0, 1.0]
+particles:
+  spacing: 0.1
+materials:
+  water: {density: 1000, sound_speed: 20, background_pressure: 101325}
+  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}
+fill:
+  - {material: water, lo: [0.0, 0.0, 0.0], hi: [1.0, 1.0, 1.0]}
+physics:
+  density: summation
+time:
+  end: 0.01
+output:
+  interval: 0.005
+charge:
+  mass: 0.055
+  centre: [0.5, 0.5, 0.5]
+  gas: gas
+  bubble_start: transition
+]=]
+  EXPECT "case.yaml:23: charge.bubble_start: transition needs the charge's region refined to a spacing of half the charge radius (0.010023 m) or finer"
+  EXPECT "the spacing at charge.centre is 0.1 m (refinement.regions: a sphere about the centre, its level 4 or more)")
 uwx_bad_input(earlier_run_without_overwrite PRE_RUN ARGS --set time.end=0.02
   EXPECT "output folder out holds an earlier run; pass --overwrite")
 

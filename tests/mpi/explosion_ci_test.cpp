@@ -223,6 +223,54 @@ TEST(ExplosionCi, TransitionFiresAndTheFirstMinimumComesNearTheEmpiricalPeriod) 
   EXPECT_NEAR(r_min_ratio, 0.389, 0.02);
 }
 
+// charge.bubble_start: transition (experimental; docs/validation.md "The expansion from the
+// transition"): the bubble stage starts at t* from transition_profile.csv, the charge's region
+// refined to level 5 (5.9 mm, R0 = 5.7 spacings). At its start: the gas sphere's volume against
+// (4/3) pi R0^3 (the lattice's staircase sphere: measured -3.09 %), the gas's mass against the
+// products' W (-3.94 %, the same staircase) and its volume-weighted mean pressure against P0
+// (+0.354 %: each particle's pressure is the polytropic law at its shells' mean density).
+TEST(ExplosionCi, TheTransitionStartMapsTheShockStagesState) {
+  testing::TempDir dir({"out"});
+  std::vector<double> t, v;
+  const RunSummary s =
+      run_ci(dir,
+             {"charge.bubble_start=transition", "refinement.max_level=5",
+              "refinement.regions=[{shape: sphere, centre: [0.0, 3.4375, 0.0], radius: 0.1, "
+              "level: 5}]",
+              "time.end=2e-5", "output.diagnostics_interval=1e-5"},
+             t, v);
+  ASSERT_TRUE(s.transition.has_value());
+  const bubble::BubbleSizing& b = *s.transition;
+  ASSERT_GE(t.size(), 2u);
+  EXPECT_EQ(t[0], 0.0);
+  const double sphere = 4.0 / 3.0 * M_PI * std::pow(b.r0, 3);
+  const double p_gas = first_row_value((dir / "out/bubble.csv").string(), 10);
+  const std::string h5 = (dir / "out/tnt55g_ci_000000.h5").string();
+  const std::vector<double> m = read_h5<double>(h5, "mass", H5T_NATIVE_DOUBLE, 1);
+  const std::vector<unsigned char> phase = read_h5<unsigned char>(h5, "phase", H5T_NATIVE_UCHAR, 1);
+  double gas = 0;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (phase[i] == 1) gas += 4 * m[i];  // the quarter's
+  if (testing::comm_rank() == 0)
+    std::printf(
+        "transition start: gas volume %.5g m^3 (%+.2f %% of the sphere of R0), mass %.5g kg "
+        "(%+.2f %% of W), mean pressure %.5g Pa (%+.3f %% of P0); volume after %.3g s "
+        "%.5g m^3\n",
+        v[0], 100 * (v[0] / sphere - 1), gas, 100 * (gas / b.state.w - 1), p_gas,
+        100 * (p_gas / b.state.p0 - 1), t.back(), v.back());
+  // Physics: a sphere of 5.7 spacings in radius holds its volume and mass to 10 %, and the
+  // gas's law gives P0 at the products' mean state to 2 %.
+  EXPECT_NEAR(v[0] / sphere, 1.0, 0.10);
+  EXPECT_NEAR(gas / b.state.w, 1.0, 0.10);
+  EXPECT_NEAR(p_gas / b.state.p0, 1.0, 0.02);
+  // Regression, near the measured values.
+  EXPECT_NEAR(v[0] / sphere - 1, -0.0309, 0.006);
+  EXPECT_NEAR(gas / b.state.w - 1, -0.0394, 0.008);
+  EXPECT_NEAR(p_gas / b.state.p0 - 1, 0.00354, 0.0035);
+  // The bubble grows from its start (the water moves out at up to 560 m/s at t*).
+  EXPECT_GT(v.back(), v[0]);
+}
+
 // The explosion inputs run at time.cfl 0.4 (docs/validation.md "Bubble pulsation": the tank's
 // first period as at 0.25 to 0.02 %; the Rayleigh-field collapse case is unstable there): the
 // CI pipeline at 0.4 puts the bubble minimum within 0.5 % of its time at 0.25 (measured
