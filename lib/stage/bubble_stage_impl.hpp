@@ -344,24 +344,23 @@ void BubbleStage<D, Kernel>::add_profile_state(const FillConfig& f,
     ++count[k];
   }
   const std::array<double, 2> qg = q.energies(true), qw = q.energies(false);
-  log_line(comm_,
-           fmt::format(
-               "uwx: the state at t* mapped onto {} gas and {} water particles (the domain holds "
-               "{:g} of "
-               "the sphere; energies of the whole sphere, the profile's in brackets): gas mass "
-               "{:.6g} kg "
-               "({:+.3f} % of the products'), kinetic energy {:.5g} J ({:.5g} J), internal energy "
-               "{:.5g} J on its polytropic law (JWL's {:.5g} J); water kinetic energy {:.5g} J "
-               "({:.5g} J), compression energy {:.5g} J ({:.5g} J)",
-               count[0], count[1], part, mass[0] / part, 100 * (mass[0] / part / q.gas_mass() - 1),
-               kinetic[0] / part, qg[1], internal[0] / part, qg[0], kinetic[1] / part, qw[1],
-               internal[1] / part, qw[0]));
+  log_line(
+      comm_,
+      fmt::format("uwx: the state at t* mapped onto {} gas and {} water particles (the "
+                  "domain holds {:g} of the sphere; energies of the whole sphere, the "
+                  "profile's in brackets): gas mass {:.6g} kg ({:+.3f} % of the products'), "
+                  "kinetic energy {:.5g} J ({:.5g} J), internal energy {:.5g} J on its "
+                  "polytropic law (JWL's {:.5g} J); water kinetic energy {:.5g} J "
+                  "({:.5g} J), compression energy {:.5g} J ({:.5g} J)",
+                  count[0], count[1], part, mass[0] / part,
+                  100 * (mass[0] / part / q.gas_mass() - 1), kinetic[0] / part, qg[1],
+                  internal[0] / part, qg[0], kinetic[1] / part, qw[1], internal[1] / part, qw[0]));
   if (count[0] == 0)
     throw ConfigError(
         cfg_.source + ":" + std::to_string(f.line) +
         ": charge.bubble_start: transition: no particle lies inside R0 = " + format_double(r0) +
-        " m; refine the charge region (refinement.regions, a spacing of R0/6 "
-        "or finer there)");
+        " m; refine the charge region (refinement.regions, a spacing of R0/6 or "
+        "finer there)");
 }
 
 template <int D, class Kernel>
