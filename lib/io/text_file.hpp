@@ -1,5 +1,6 @@
 #pragma once
-// Small text files of a run (config.resolved.yaml, transition.json, ...), written by rank 0.
+// Small text files of a run (config.resolved.yaml, transition.json, ...), written and read by
+// rank 0.
 #include <mpi.h>
 
 #include <filesystem>
@@ -10,5 +11,9 @@ namespace uwx {
 /// Rank 0 writes `text` to `path` (via a .tmp and a rename); every rank learns of a failure
 /// (std::runtime_error naming the file). Collective.
 void write_text_file(const std::filesystem::path& path, const std::string& text, MPI_Comm comm);
+
+/// Rank 0 reads `path`; every rank gets its bytes, or std::runtime_error naming the file.
+/// Collective; for small files (under 2 GiB).
+std::string read_text_file(const std::filesystem::path& path, MPI_Comm comm);
 
 }  // namespace uwx

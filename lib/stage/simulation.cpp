@@ -404,14 +404,9 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
     std::error_code ec;
     if (!fs::equivalent(from, out / "transition.json", ec)) {
       write_text_file(out / "transition.json", bubble::transition_json(*sizing), comm);
-      if (cfg.charge.start_at_transition) {
-        int rank = 0;
-        MPI_Comm_rank(comm, &rank);
-        if (rank == 0)
-          fs::copy_file(dir / "transition_profile.csv", out / "transition_profile.csv",
-                        fs::copy_options::overwrite_existing);
-        MPI_Barrier(comm);
-      }
+      if (cfg.charge.start_at_transition)
+        write_text_file(out / "transition_profile.csv",
+                        read_text_file(dir / "transition_profile.csv", comm), comm);
     }
     log_line(comm, fmt::format("uwx: restart in stage 2 of 2, the bubble stage: Rmax = {:.4g} m, "
                                "gas at P(Rmax) = {:.5g} Pa from {}",

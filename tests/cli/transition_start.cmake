@@ -2,7 +2,8 @@
 # level 5): the bubble stage from the shock stage's state at t* is the same on 1 and 2 ranks
 # (bubble.csv byte for byte), and a restart from a checkpoint of its bubble stage, onto 3 ranks,
 # continues it byte for byte (bubble.csv, energy.csv, transition.csv/json and the profile it maps,
-# transition_profile.csv, which the restart reads next to the checkpoint).
+# transition_profile.csv, which the restart reads next to the checkpoint), also into another
+# folder, where the profile is copied.
 #   cmake -DUWX=uwx -DSRC=source -DWORK=scratch -DMPIEXEC=mpirun -P transition_start.cmake
 cmake_policy(VERSION 3.25)
 if(NOT UWX OR NOT SRC OR NOT WORK OR NOT MPIEXEC)
@@ -49,10 +50,15 @@ uwx(2 --set time.end=2e-5 -o part)
 if(NOT out MATCHES "to continue: --restart ([^\n]+)")
   fail("the first part names no checkpoint:\n${out}")
 endif()
-uwx(3 --set time.end=4e-5 --restart "${CMAKE_MATCH_1}")
+set(ck "${CMAKE_MATCH_1}")
+uwx(3 --set time.end=4e-5 --restart "${ck}")
 if(NOT out MATCHES "restart in stage 2 of 2, the bubble stage")
   fail("the restart did not continue the bubble stage:\n${out}")
 endif()
 expect_same("${WORK}/part" "restart onto 3 ranks"
             "bubble.csv;energy.csv;transition.csv;transition.json;transition_profile.csv")
 message("ok   restart of the bubble stage onto 3 ranks")
+# Into another folder: the profile next to the checkpoint is read and copied there.
+uwx(2 --set time.end=4e-5 --restart "${ck}" -o moved)
+expect_same("${WORK}/moved" "restart into another folder" "transition.json;transition_profile.csv")
+message("ok   restart into another folder")
