@@ -6,10 +6,15 @@
 #include <string>
 #include <utility>
 
+#include "adapt/refinement.hpp"
 #include "io/case_words.hpp"
 #include "io/schema_reads.hpp"
 
 namespace uwx {
+
+double charge_radius(double mass) {
+  return std::cbrt(3.0 * mass / (4.0 * std::numbers::pi * JwlEos{}.rho0));
+}
 
 namespace {
 
@@ -165,21 +170,12 @@ void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     // The bubble starts at R0, a little larger than the charge (R0 = 1.67 charge radii for
     // TNT, docs/validation.md "Transition point"): the lattice at the centre must resolve it.
     int level = 0;
-    for (const RefineRegion& q : c.refinement.regions) {
-      double d2 = 0.0;
-      for (int d = 0; d < c.dimension; ++d) {
-        const double o = ch.centre[d] - q.centre[d];
-        d2 += o * o;
-      }
-      bool in = q.shape == FillShape::block;
-      for (int d = 0; in && d < c.dimension; ++d)
-        in = ch.centre[d] >= q.lo[d] && ch.centre[d] <= q.hi[d];
-      if (in || (q.shape != FillShape::block && d2 <= q.radius * q.radius))
+    for (const RefineRegion& q : c.refinement.regions)
+      if (adapt::region_distance<3>(q, make_vec<3>(ch.centre)) == 0.0)
         level = std::max(level, q.level);
-    }
     if (c.refinement.at_interface.enabled) level = std::max(level, c.refinement.at_interface.level);
     const double finest = std::ldexp(c.spacing, -level);
-    const double radius = std::cbrt(3.0 * ch.mass / (4.0 * std::numbers::pi * JwlEos{}.rho0));
+    const double radius = charge_radius(ch.mass);
     if (finest > 0.5 * radius)
       r.fail(
           cq["bubble_start"], "charge.bubble_start",

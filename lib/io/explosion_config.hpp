@@ -10,6 +10,9 @@
 
 namespace uwx {
 
+/// Radius of a TNT sphere of `mass` kg at the JWL defaults' 1630 kg/m^3 [m].
+double charge_radius(double mass);
+
 void read_transition(YamlReader& r, YAML::Node& root, CaseConfig& c);
 void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c);
 

@@ -15,10 +15,6 @@ const double kTntDensity = JwlEos{}.rho0;  // TNT (the JWL defaults are TNT's)
 
 }  // namespace
 
-double charge_radius(double mass) {
-  return std::cbrt(3.0 * mass / (4.0 * std::numbers::pi * kTntDensity));
-}
-
 CaseConfig shock_case(const CaseConfig& c) {
   const ChargeConfig& q = c.charge;
   const double rc = charge_radius(q.mass);

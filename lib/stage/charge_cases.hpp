@@ -11,11 +11,9 @@
 #include "bubble/radial_profile.hpp"
 #include "bubble/transition.hpp"
 #include "io/case_config.hpp"
+#include "io/explosion_config.hpp"  // charge_radius
 
 namespace uwx {
-
-/// Radius of a TNT sphere of `mass` kg at 1630 kg/m^3 [m].
-double charge_radius(double mass);
 
 /// The charge's shock-stage case: TNT (JWL) to the charge radius in the case's water
 /// (Mie-Grueneisen, its density) out to charge.shock.radius charge radii, 1D spherical,
