@@ -232,9 +232,9 @@ class TransitionTable : public Table {
   /// as fractions of the chemical energy released (collective).
   std::string write_profile(const bubble::BubbleSizing& b) const {
     const std::filesystem::path path = std::filesystem::path(out_dir_) / "transition_profile.csv";
-    TransitionEnergy e;
-    write_transition_profile(path.string(),
-                             transition_profile<D>(s_.particles(), geometry_, comm_, e), comm_);
+    const bubble::RadialProfile q = transition_profile<D>(s_.particles(), geometry_, comm_);
+    write_transition_profile(path.string(), q, comm_);
+    const std::array<double, 2> gas = q.energies(true), water = q.energies(false);
     const double chemical = s_.energy().chemical_released;
     const double symmetry = symmetry_;  // the energies are the modelled part's
     const auto pct = [&](double x) { return 100.0 * x / chemical; };
@@ -242,9 +242,8 @@ class TransitionTable : public Table {
         "uwx: energy at t* of the {:.6g} J released: products {:.1f} % internal + {:.1f} % "
         "kinetic, water {:.1f} % internal + {:.1f} % kinetic (sum {:.2f} %); the bubble energy "
         "at Rmax, P_ref (4/3) pi Rmax^3 = {:.6g} J, is {:.1f} % ({})",
-        chemical * symmetry, pct(e.products_internal), pct(e.products_kinetic),
-        pct(e.water_internal), pct(e.water_kinetic), pct(e.total()),
-        bubble_energy(b.r_max_used, b.p_ref),
+        chemical * symmetry, pct(gas[0]), pct(gas[1]), pct(water[0]), pct(water[1]),
+        pct(gas[0] + gas[1] + water[0] + water[1]), bubble_energy(b.r_max_used, b.p_ref),
         100 * bubble_energy(b.r_max_used, b.p_ref) / (chemical * symmetry), path.string());
   }
 
