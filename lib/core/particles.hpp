@@ -21,6 +21,15 @@ namespace uwx {
 
 enum class Phase : std::uint8_t { water = 0, gas = 1, explosive = 2, wall = 3 };
 
+/// Which gas is "the bubble" for the diagnostics: every particle of phase gas, or those of one
+/// material (output.bubble_material: a bubble below a gas layer that stands for the air).
+struct BubbleGas {
+  int material = -1;  ///< the material index, -1: every gas
+  bool operator()(std::uint8_t phase, std::uint8_t mat) const {
+    return phase == static_cast<std::uint8_t>(Phase::gas) && (material < 0 || mat == material);
+  }
+};
+
 /// Whether (and how) a field is written to the HDF5 field files.
 enum class FieldOutput : std::uint8_t {
   never,

@@ -23,7 +23,8 @@ struct BubbleMetrics {
   double volume = 0.0;        ///< sum of the gas volumes [m^D]
   double radius_equiv = 0.0;  ///< radius of the circle (sphere) of that area (volume) [m]
   std::array<double, 3> centroid{0, 0, 0};
-  double rise_velocity = 0.0;  ///< volume-weighted mean velocity along the last axis [m/s]
+  std::array<double, 3> velocity{0, 0, 0};  ///< volume-weighted mean velocity [m/s]
+  double rise_velocity = 0.0;               ///< velocity along the last axis [m/s]
   double circularity = std::numeric_limits<double>::quiet_NaN();  ///< 2D only
   double top = 0.0, bottom = 0.0;  ///< extent of the gas along the last axis [m]
 };
@@ -85,32 +86,34 @@ inline void contour_length_area(const std::vector<double>& f, int nx, int ny, do
 }
 
 /// The metrics of the gas particles x, v, vol (in a fixed order); `w_r2(r2)` the kernel and
-/// `support` its radius; the 2D grid has spacing grid_dx.
+/// `support` its radius; the 2D grid has spacing grid_dx (0: no contour, circularity NaN).
 template <int D, class Kernel>
 BubbleMetrics bubble_metrics(const std::vector<Vec<D>>& x, const std::vector<Vec<D>>& v,
                              const std::vector<double>& vol, const Kernel& kernel, double grid_dx) {
   BubbleMetrics b;
   if (x.empty()) return b;
-  Vec<D> xs = Vec<D>::Zero();
-  double vs = 0.0;
+  Vec<D> xs = Vec<D>::Zero(), vs = Vec<D>::Zero();
   b.top = -std::numeric_limits<double>::infinity();
   b.bottom = std::numeric_limits<double>::infinity();
   Vec<D> lo = x[0], hi = x[0];
   for (std::size_t k = 0; k < x.size(); ++k) {
     b.volume += vol[k];
     xs += vol[k] * x[k];
-    vs += vol[k] * v[k][D - 1];
+    vs += vol[k] * v[k];
     b.top = std::max(b.top, x[k][D - 1]);
     b.bottom = std::min(b.bottom, x[k][D - 1]);
     lo = lo.cwiseMin(x[k]);
     hi = hi.cwiseMax(x[k]);
   }
-  for (int d = 0; d < D; ++d) b.centroid[d] = xs[d] / b.volume;
-  b.rise_velocity = vs / b.volume;
+  for (int d = 0; d < D; ++d) {
+    b.centroid[d] = xs[d] / b.volume;
+    b.velocity[d] = vs[d] / b.volume;
+  }
+  b.rise_velocity = b.velocity[D - 1];
   b.radius_equiv = D == 1   ? 0.5 * b.volume
                    : D == 2 ? std::sqrt(b.volume / std::numbers::pi)
                             : std::cbrt(3.0 * b.volume / (4.0 * std::numbers::pi));
-  if constexpr (D == 2) {
+  if (D == 2 && grid_dx > 0) {
     const double R = kernel.radius;
     const double x0 = lo[0] - R - grid_dx, y0 = lo[1] - R - grid_dx;
     const int nx = static_cast<int>(std::ceil((hi[0] - lo[0] + 2 * R) / grid_dx)) + 3;
@@ -159,17 +162,19 @@ void add_mirror_images(std::vector<Vec<D>>& x, std::vector<Vec<D>>& v, std::vect
 }
 
 /// bubble_metrics over the owned particles of phase gas on all ranks (collective), with their
-/// mirror images across `planes` (output.bubble_symmetry).
+/// mirror images across `planes` (output.bubble_symmetry); `gas` picks them (every gas by
+/// default).
 template <int D, class Kernel>
 BubbleMetrics measure_bubble(const ParticleSet<D>& ps, const Kernel& kernel, double grid_dx,
-                             MPI_Comm comm, const std::vector<MirrorPlane>& planes = {}) {
+                             MPI_Comm comm, const std::vector<MirrorPlane>& planes = {},
+                             BubbleGas gas = {}) {
   struct Gas {
     std::uint64_t id;
     double x[D], v[D], vol;
   };
   std::vector<Gas> mine;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
-    if (ps.phase[i] != static_cast<std::uint8_t>(Phase::gas)) continue;
+    if (!gas(ps.phase[i], ps.mat[i])) continue;
     Gas g;
     std::memset(&g, 0, sizeof g);
     g.id = ps.id[i];

@@ -23,14 +23,15 @@ struct GasState {
 };
 
 /// Collective over `comm`; the owned particles of `ps` only. A 1D cylinder or sphere weighs each
-/// particle by its shell (V = Σ 4π r² m/ρ; the centroid is then the centre, 0).
+/// particle by its shell (V = Σ 4π r² m/ρ; the centroid is then the centre, 0). `gas` picks the
+/// particles (every gas by default).
 template <int D>
-GasState measure_gas(const ParticleSet<D>& ps, MPI_Comm comm,
-                     Geometry geometry = Geometry::planar) {
+GasState measure_gas(const ParticleSet<D>& ps, MPI_Comm comm, Geometry geometry = Geometry::planar,
+                     BubbleGas gas = {}) {
   constexpr int K = 2 + D;  // V, p V, x V
   std::vector<IdValues<K>> mine;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
-    if (ps.phase[i] != static_cast<std::uint8_t>(Phase::gas)) continue;
+    if (!gas(ps.phase[i], ps.mat[i])) continue;
     IdValues<K> e{ps.id[i], {}};
     const double v = ps.m[i] / ps.rho[i] * shell_measure(geometry, ps.x[i][0]);
     e.v[0] = v;

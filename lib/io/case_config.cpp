@@ -1,5 +1,7 @@
 #include "io/case_config.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -391,20 +393,7 @@ void read_decomposition(YamlReader& r, YAML::Node& root, CaseConfig& c) {
                                                                            : OrbWeights::uniform;
 }
 
-void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
-  YAML::Node o = r.get_map(root, "", "output", true);
-  c.output_interval = number_or(r, o, "output", "interval", c.t_end / 10);
-  c.diagnostics_interval =
-      number_or(r, o, "output", "diagnostics_interval", c.output_interval / 10);
-  c.progress_seconds = number(r, o, "output", "progress_seconds");
-  c.dam_front = boolean(r, o, "output", "dam_front");
-  c.energy_csv = boolean_or(r, o, "output", "energy", c.stage == StageKind::shock);
-  c.bubble = boolean_or(r, o, "output", "bubble", c.has_gas());
-  if (c.stop_at_rebound && !c.bubble)
-    r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",
-           "rebound follows the gas volume of bubble.csv: the case needs a gas and "
-           "output.bubble: true");
-  if (!r.has(o, "bubble_symmetry")) return;
+void read_bubble_symmetry(YamlReader& r, YAML::Node& o, CaseConfig& c) {
   (void)spec("output", "bubble_symmetry", KeyType::faces);
   const YAML::Node list = r.get_sequence(o, "output", "bubble_symmetry");
   for (const YAML::Node& item : list) {
@@ -423,6 +412,46 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.fail(item, "output.bubble_symmetry", face + " is listed twice");
     c.bubble_symmetry.push_back(k);
   }
+}
+
+void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
+  YAML::Node o = r.get_map(root, "", "output", true);
+  c.output_interval = number_or(r, o, "output", "interval", c.t_end / 10);
+  c.diagnostics_interval =
+      number_or(r, o, "output", "diagnostics_interval", c.output_interval / 10);
+  c.progress_seconds = number(r, o, "output", "progress_seconds");
+  c.dam_front = boolean(r, o, "output", "dam_front");
+  c.energy_csv = boolean_or(r, o, "output", "energy", c.stage == StageKind::shock);
+  c.bubble = boolean_or(r, o, "output", "bubble", c.has_gas());
+  if (c.stop_at_rebound && !c.bubble)
+    r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",
+           "rebound follows the gas volume of bubble.csv: the case needs a gas and "
+           "output.bubble: true");
+  if (r.has(o, "bubble_material")) {
+    const std::string gas = name(r, o, "output", "bubble_material");
+    for (std::size_t k = 0; k < c.materials.size(); ++k)
+      if (c.materials[k].name == gas) c.bubble_material = static_cast<int>(k);
+    if (c.bubble_material < 0)
+      r.fail(o["bubble_material"], "output.bubble_material", "no material named \"" + gas + "\"");
+    if (c.materials[static_cast<std::size_t>(c.bubble_material)].phase != MaterialPhase::gas)
+      r.fail(o["bubble_material"], "output.bubble_material",
+             "material \"" + gas + "\" is not phase: gas");
+  }
+  c.jet = boolean(r, o, "output", "jet");
+  if (r.has(o, "bubble_symmetry")) read_bubble_symmetry(r, o, c);
+  if (!c.jet) return;
+  if (!c.has_gas()) r.fail(o["jet"], "output.jet", "jet.csv follows the gas: the case has none");
+  // The axis is where the symmetry planes meet: D - 1 planes normal to distinct coordinates.
+  std::vector<bool> normal(static_cast<std::size_t>(c.dimension), false);
+  for (const int face : c.bubble_symmetry) normal[static_cast<std::size_t>(face / 2)] = true;
+  if (c.dimension == 1 || static_cast<int>(c.bubble_symmetry.size()) != c.dimension - 1 ||
+      std::count(normal.begin(), normal.end(), true) != c.dimension - 1)
+    r.fail(o["jet"], "output.jet",
+           fmt::format("jet.csv is taken on the bubble's axis of symmetry, where the planes of "
+                       "output.bubble_symmetry meet: it needs {} (e.g. {} for an axis along y), "
+                       "got {} face(s)",
+                       c.dimension == 3 ? "two planes normal to different axes" : "one plane",
+                       c.dimension == 3 ? "[x_lo, z_lo]" : "[x_lo]", c.bubble_symmetry.size()));
 }
 
 /// checkpoint.every: "<n> steps", "<t> s" (simulated time) or "off".

@@ -249,6 +249,8 @@ struct CaseConfig {
   /// Mirror walls that are symmetry planes of the bubble (face indices as in `walls`):
   /// bubble.csv describes the whole, mirrored bubble.
   std::vector<int> bubble_symmetry;
+  bool jet = false;          ///< write jet.csv (the bubble on the symmetry planes' axis)
+  int bubble_material = -1;  ///< the material bubble.csv and jet.csv follow (-1: every gas)
   double progress_seconds = 3.0;
 
   long checkpoint_every_steps = 0;     ///< write a checkpoint every this many steps (0: off)

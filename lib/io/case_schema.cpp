@@ -954,6 +954,20 @@ const std::vector<KeySpec> kSchema{
              "octant of the bubble is modelled): `bubble.csv` then describes the whole bubble, the "
              "gas particles' mirror images across each plane added (volume ×2 per plane, the "
              "centroid on the plane, 2D circularity of the whole contour)."},
+    {.key = "output.bubble_material",
+     .section = "output",
+     .type = KeyType::name,
+     .default_text = "every `phase: gas` material",
+     .allowed = "a `phase: gas` material",
+     .help = "The gas that `bubble.csv`, `jet.csv` and `time.stop_at: rebound` follow: a bubble "
+             "below a gas layer that stands for the air above a free surface."},
+    {.key = "output.jet",
+     .section = "output",
+     .type = KeyType::boolean,
+     .dflt = static_cast<double>(kCase.jet),
+     .help = "Write `jet.csv`: the bubble on its axis of symmetry, where the planes of "
+             "`output.bubble_symmetry` meet (two in 3D, one in 2D): its poles, their velocities "
+             "and whether the jet has pierced it (docs/input.md \"Output files\")."},
     {.key = "gauges[k]",
      .section = "gauges",
      .type = KeyType::map,

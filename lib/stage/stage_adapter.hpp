@@ -103,6 +103,9 @@ class StageAdapter final : public Stage {
       if (cfg_.dam_front) t.push_back(std::make_unique<FrontTable<D, S>>(s_, cfg_, comm_));
     }
     if (cfg_.bubble) t.push_back(std::make_unique<BubbleTable<D, S>>(s_, cfg_, comm_));
+    if constexpr (!shock) {
+      if (cfg_.jet) t.push_back(std::make_unique<JetTable<D, S>>(s_, cfg_, comm_));
+    }
     return t;
   }
 

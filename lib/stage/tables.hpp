@@ -19,6 +19,7 @@
 #include "diag/dam_front.hpp"
 #include "diag/gas_state.hpp"
 #include "diag/gauges.hpp"
+#include "diag/jet.hpp"
 #include "diag/rebound.hpp"
 #include "diag/transition_profile.hpp"
 #include "io/case_config.hpp"
@@ -116,6 +117,13 @@ class GaugesTable : public Table {
   std::vector<GaugePoint> gauges_;
 };
 
+/// The particle spacing at the bubble's wall: refined along the interface
+/// (`refinement.interface`), its level's.
+inline double wall_spacing(const CaseConfig& c) {
+  const RefineInterface& q = c.refinement.at_interface;
+  return q.enabled ? std::ldexp(c.spacing, -q.level) : c.spacing;
+}
+
 /// bubble.csv: the gas region's volume, equivalent radius, centroid, rise velocity,
 /// circularity, extent, mean gas pressure and the liquid particles at the cavitation cut-off.
 /// With time.stop_at: rebound, the run ends past the bubble's second volume maximum.
@@ -127,7 +135,12 @@ class BubbleTable : public Table {
   // particle lattice in the 0.5 contour that add about 1 % to its length. dx is the spacing
   // at the wall: refined along the interface (`refinement.interface`), its level's.
   BubbleTable(const S& s, const CaseConfig& cfg, MPI_Comm comm)
-      : s_(s), cfg_(cfg), comm_(comm), dx_(wall_spacing(cfg)), colour_kernel_(2.0 * dx_) {
+      : s_(s),
+        cfg_(cfg),
+        comm_(comm),
+        dx_(wall_spacing(cfg)),
+        colour_kernel_(2.0 * dx_),
+        gas_{cfg.bubble_material} {
     for (const int face : cfg.bubble_symmetry)  // output.bubble_symmetry: faces -> planes
       planes_.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
   }
@@ -143,11 +156,11 @@ class BubbleTable : public Table {
   std::vector<double> row() override {
     // Colour-field grid at half the particle spacing.
     const BubbleMetrics b =
-        measure_bubble(s_.particles(), colour_kernel_, 0.5 * dx_, comm_, planes_);
+        measure_bubble(s_.particles(), colour_kernel_, 0.5 * dx_, comm_, planes_, gas_);
     std::vector<double> r{s_.time(), b.volume, b.radius_equiv};
     for (int d = 0; d < D; ++d) r.push_back(b.centroid[d]);
     for (double x : {b.rise_velocity, b.circularity, b.top, b.bottom}) r.push_back(x);
-    r.push_back(measure_gas<D>(s_.particles(), comm_).mean_pressure);  // collective
+    r.push_back(measure_gas<D>(s_.particles(), comm_, Geometry::planar, gas_).mean_pressure);
     unsigned long long cut = s_.cavitating_count();  // liquid at the cavitation cut-off
     MPI_Allreduce(MPI_IN_PLACE, &cut, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
     r.push_back(static_cast<double>(cut));
@@ -176,18 +189,64 @@ class BubbleTable : public Table {
   }
 
  private:
-  static double wall_spacing(const CaseConfig& c) {
-    const RefineInterface& q = c.refinement.at_interface;
-    return q.enabled ? std::ldexp(c.spacing, -q.level) : c.spacing;
-  }
-
   const S& s_;
   const CaseConfig& cfg_;
   MPI_Comm comm_;
   double dx_;
   K colour_kernel_;
   std::vector<MirrorPlane> planes_;
+  BubbleGas gas_;
   ReboundWatch rebound_;
+};
+
+/// jet.csv: the bubble on its axis of symmetry (diag/jet.hpp) with its centroid along the axis,
+/// the centroid's velocity and the equivalent radius (output.jet).
+template <int D, class S>
+class JetTable : public Table {
+ public:
+  using K = typename S::KernelType;
+  // The axis is sampled at a quarter of the spacing at the wall (its level's when refined along
+  // the interface); measure_bubble draws no contour here, so its kernel is not used.
+  JetTable(const S& s, const CaseConfig& cfg, MPI_Comm comm)
+      : s_(s),
+        comm_(comm),
+        ds_(0.25 * wall_spacing(cfg)),
+        no_contour_(1.0),
+        gas_{cfg.bubble_material} {
+    for (const int face : cfg.bubble_symmetry)
+      planes_.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
+    axis_ = symmetry_axis<D>(planes_, &through_);
+  }
+  std::string file_name() const override { return "jet.csv"; }
+  std::vector<std::string> columns() const override {
+    return {"t",           "pole_lo",  "pole_hi",  "v_lo",       "v_hi",
+            "gas_on_axis", "segments", "centroid", "v_centroid", "radius_equiv"};
+  }
+  std::vector<double> row() override {
+    const JetMetrics j =
+        measure_jet<D, K>(s_.particles(), planes_, axis_, through_, ds_, comm_, gas_);
+    const BubbleMetrics b = measure_bubble(s_.particles(), no_contour_, 0.0, comm_, planes_, gas_);
+    return {s_.time(),
+            j.pole_lo,
+            j.pole_hi,
+            j.v_lo,
+            j.v_hi,
+            j.gas_on_axis,
+            static_cast<double>(j.segments),
+            b.centroid[axis_],
+            b.velocity[axis_],
+            b.radius_equiv};
+  }
+
+ private:
+  const S& s_;
+  MPI_Comm comm_;
+  double ds_;
+  K no_contour_;
+  BubbleGas gas_;
+  std::vector<MirrorPlane> planes_;
+  int axis_ = 0;
+  Vec<D> through_ = Vec<D>::Zero();
 };
 
 /// transition.csv: the shock stage's hand-over watch (transition:). Its row is due at the step

@@ -232,6 +232,22 @@ uwx_bad_input(bubble_symmetry_open_face
   EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_symmetry: [y_hi]"
   EDIT "  lo: [0.0, 0.0]\n" "  lo: [0.0, 0.0]\n  walls: {y_hi: none}\n"
   EXPECT "output.bubble_symmetry: y_hi is open (walls: none)")
+uwx_bad_input(bubble_material_unknown
+  EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_material: air"
+  EXPECT "case.yaml:22: output.bubble_material: no material named \"air\"")
+uwx_bad_input(bubble_material_not_gas
+  EDIT "  interval: 0.005" "  interval: 0.005\n  bubble_material: water"
+  EXPECT "case.yaml:22: output.bubble_material: material \"water\" is not phase: gas")
+uwx_bad_input(jet_without_gas
+  EDIT "  interval: 0.005" "  interval: 0.005\n  jet: true"
+  EXPECT "case.yaml:22: output.jet: jet.csv follows the gas: the case has none")
+uwx_bad_input(jet_without_axis
+  EDIT "    sound_speed: 20" "    sound_speed: 20\n  gas: {phase: gas, density: 10, eos: polytropic, pressure: 5000}"
+  EDIT "hi: [0.5, 0.5]}" "hi: [0.5, 0.5]}\n  - {material: gas, shape: circle, centre: [0.25, 0.25], radius: 0.1}"
+  EDIT "  gravity: [0.0, -9.81]" "  gravity: [0.0, -9.81]\n  density: summation"
+  EDIT "  interval: 0.005" "  interval: 0.005\n  jet: true"
+  EXPECT "output.jet: jet.csv is taken on the bubble's axis of symmetry"
+         "it needs one plane (e.g. [x_lo] for an axis along y), got 0 face(s)")
 uwx_bad_input(fill_site_on_mirror_wall
   EDIT "spacing: 0.05" "spacing: 0.08"
   EDIT "hi: [0.5, 0.5]}" "hi: [1.0, 0.5]}"

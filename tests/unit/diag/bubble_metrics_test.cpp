@@ -1,7 +1,9 @@
 // Bubble diagnostics: the circularity of a lattice disc is 1, of a lattice ellipse the ratio of
 // the perimeters (Ramanujan's formula for the ellipse); the area and centroid are the lattice's.
-// The colour field is smoothed at h = 2 dx, as uwx does for bubble.csv.
+// The colour field is smoothed at h = 2 dx, as uwx does for bubble.csv. output.bubble_material
+// picks one gas of two.
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <cmath>
 #include <numbers>
@@ -97,6 +99,35 @@ TEST(BubbleMetrics, MirrorImagesGiveTheWholeBubble) {
     // Mirrored across y too, the rise velocities cancel; across x only, they add.
     EXPECT_NEAR(m.rise_velocity, quarter ? 0.0 : 0.1, 1e-12);
   }
+}
+
+TEST(BubbleMetrics, OneGasMaterialOfTwo) {
+  // A bubble of material 1 below a layer of material 2 (both phase gas: the air above a free
+  // surface): output.bubble_material picks the bubble alone.
+  ParticleSet<2> ps;
+  const auto add = [&](double x, double y, int mat) {
+    ps.x.push_back(Vec<2>(x, y));
+    ps.v.push_back(Vec<2>(0.0, mat == 1 ? 1.0 : 0.0));
+    ps.vol.push_back(0.01);
+    ps.phase.push_back(static_cast<std::uint8_t>(Phase::gas));
+    ps.mat.push_back(static_cast<std::uint8_t>(mat));
+    ps.id.push_back(ps.id.size());
+  };
+  add(0.0, 0.0, 1);
+  add(0.1, 0.0, 1);
+  for (int k = 0; k < 4; ++k) add(0.1 * k, 1.0, 2);
+  ps.n_owned = ps.x.size();
+  const GaussianKernel<2> kernel(0.1);
+  const BubbleMetrics all = measure_bubble(ps, kernel, 0.0, MPI_COMM_WORLD);
+  const BubbleMetrics one = measure_bubble(ps, kernel, 0.0, MPI_COMM_WORLD, {}, BubbleGas{1});
+  EXPECT_NEAR(all.volume, 0.06, 1e-12);
+  EXPECT_NEAR(one.volume, 0.02, 1e-12);
+  EXPECT_NEAR(one.centroid[0], 0.05, 1e-12);
+  EXPECT_NEAR(one.centroid[1], 0.0, 1e-12);
+  EXPECT_NEAR(one.rise_velocity, 1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(one.circularity));  // grid_dx 0: no contour
+  EXPECT_FALSE(BubbleGas{1}(static_cast<std::uint8_t>(Phase::water), 1));
+  EXPECT_TRUE(BubbleGas{}(static_cast<std::uint8_t>(Phase::gas), 2));
 }
 
 }  // namespace uwx

@@ -1,0 +1,167 @@
+#pragma once
+// The bubble on its axis of symmetry (jet.csv): where the gas fraction
+//   f(s) = sum_gas V_j W(x(s) - x_j, h_j) / sum_all V_j W(x(s) - x_j, h_j)
+// (the Shepard-normalised colour function, thesis eq. 2.9) crosses 1/2 along the axis x(s), the
+// poles of the bubble and their axial velocities (the Shepard interpolation of v at the pole).
+// The jet is the liquid that runs along the axis through the bubble: the far pole moving
+// towards the near one (Blake & Gibson 1987); it has pierced the bubble when the axis holds no
+// gas or two gas segments. The axis is where the symmetry planes of output.bubble_symmetry meet
+// (two planes in 3D, one in 2D); the particles within a kernel support of it are gathered in id
+// order with their mirror images, so the result does not depend on the rank count.
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "decomp/ordered_sum.hpp"
+#include "diag/bubble.hpp"
+
+namespace uwx {
+
+struct JetMetrics {
+  double pole_lo = std::numeric_limits<double>::quiet_NaN();  ///< lowest f = 1/2 crossing [m]
+  double pole_hi = std::numeric_limits<double>::quiet_NaN();  ///< highest f = 1/2 crossing [m]
+  double v_lo = std::numeric_limits<double>::quiet_NaN();     ///< axial velocity at pole_lo [m/s]
+  double v_hi = std::numeric_limits<double>::quiet_NaN();     ///< axial velocity at pole_hi [m/s]
+  double gas_on_axis = 0.0;  ///< total length of the axis with f > 1/2 [m]
+  int segments = 0;          ///< gas segments on the axis: 1 until the jet pierces the bubble
+};
+
+/// Particles near the axis: positions, velocities, volumes, smoothing lengths and whether gas.
+template <int D>
+struct AxisParticles {
+  std::vector<Vec<D>> x, v;
+  std::vector<double> vol, h;
+  std::vector<std::uint8_t> gas;
+};
+
+/// The jet metrics of the particles `p` (their mirror images included) on the axis along
+/// coordinate `axis` through `through` (its other coordinates), sampled every `ds`. Kernel is
+/// the SPH kernel type, evaluated at each particle's own h.
+template <int D, class Kernel>
+JetMetrics jet_metrics(const AxisParticles<D>& p, int axis, const Vec<D>& through, double ds) {
+  JetMetrics m;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < p.x.size(); ++k)
+    if (p.gas[k]) {
+      lo = std::min(lo, p.x[k][axis] - Kernel::support * p.h[k]);
+      hi = std::max(hi, p.x[k][axis] + Kernel::support * p.h[k]);
+    }
+  if (!(lo < hi)) return m;
+  std::vector<Kernel> w;
+  w.reserve(p.x.size());
+  for (const double h : p.h) w.emplace_back(h);
+  // Sample k at lo + k ds: the gas fraction there and, on request, the axial velocity.
+  const auto sample = [&](double s, double* velocity) {
+    Vec<D> at = through;
+    at[axis] = s;
+    double gas = 0.0, all = 0.0, mv = 0.0;
+    for (std::size_t k = 0; k < p.x.size(); ++k) {
+      const double vw = p.vol[k] * w[k].w_r2((p.x[k] - at).squaredNorm());
+      all += vw;
+      if (p.gas[k]) gas += vw;
+      mv += vw * p.v[k][axis];
+    }
+    if (velocity) *velocity = all > 0 ? mv / all : std::numeric_limits<double>::quiet_NaN();
+    return all > 0 ? gas / all : 0.0;
+  };
+  const long n = static_cast<long>(std::ceil((hi - lo) / ds)) + 1;
+  double prev = sample(lo, nullptr), start = lo;
+  for (long k = 1; k <= n; ++k) {
+    const double s = lo + static_cast<double>(k) * ds;
+    const double f = sample(s, nullptr);
+    if ((prev > 0.5) != (f > 0.5)) {
+      const double cross = s - ds + ds * (0.5 - prev) / (f - prev);  // linear between samples
+      if (f > 0.5) {
+        start = cross;
+        if (m.segments == 0) m.pole_lo = cross;
+        ++m.segments;
+      } else {
+        m.gas_on_axis += cross - start;
+        m.pole_hi = cross;
+      }
+    }
+    prev = f;
+  }
+  if (m.segments > 0) {
+    (void)sample(m.pole_lo, &m.v_lo);
+    (void)sample(m.pole_hi, &m.v_hi);
+  }
+  return m;
+}
+
+/// The axis where the planes meet: the coordinate none of them is normal to (-1: the planes do
+/// not make an axis, i.e. not D - 1 planes on distinct coordinates), and a point on it.
+template <int D>
+int symmetry_axis(const std::vector<MirrorPlane>& planes, Vec<D>* through) {
+  if (static_cast<int>(planes.size()) != D - 1) return -1;
+  *through = Vec<D>::Zero();
+  std::vector<bool> normal(D, false);
+  for (const MirrorPlane& q : planes) {
+    if (normal[q.axis]) return -1;
+    normal[q.axis] = true;
+    (*through)[q.axis] = q.at;
+  }
+  for (int d = 0; d < D; ++d)
+    if (!normal[d]) return d;
+  return -1;
+}
+
+/// jet_metrics over the owned particles of all ranks within a kernel support of the axis,
+/// gathered in id order and mirrored across `planes` (collective; the same on every rank). `gas`
+/// picks the bubble's particles; every other particle counts as liquid.
+template <int D, class Kernel>
+JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>& planes, int axis,
+                       const Vec<D>& through, double ds, MPI_Comm comm, BubbleGas gas = {}) {
+  constexpr int K = 2 * D + 3;  // x, v, volume, h, gas
+  std::vector<IdValues<K>> mine;
+  for (std::size_t i = 0; i < ps.n_owned; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d)
+      if (d != axis) r2 += (ps.x[i][d] - through[d]) * (ps.x[i][d] - through[d]);
+    const double reach = Kernel::support * ps.h[i];
+    if (r2 >= reach * reach) continue;
+    IdValues<K> n{};
+    n.id = ps.id[i];
+    for (int d = 0; d < D; ++d) {
+      n.v[d] = ps.x[i][d];
+      n.v[D + d] = ps.v[i][d];
+    }
+    n.v[2 * D] = ps.vol[i];
+    n.v[2 * D + 1] = ps.h[i];
+    n.v[2 * D + 2] = gas(ps.phase[i], ps.mat[i]) ? 1.0 : 0.0;
+    mine.push_back(n);
+  }
+  AxisParticles<D> p;
+  for (const IdValues<K>& n : gather_by_id<K>(std::move(mine), comm)) {
+    Vec<D> x, v;
+    for (int d = 0; d < D; ++d) {
+      x[d] = n.v[d];
+      v[d] = n.v[D + d];
+    }
+    p.x.push_back(x);
+    p.v.push_back(v);
+    p.vol.push_back(n.v[2 * D]);
+    p.h.push_back(n.v[2 * D + 1]);
+    p.gas.push_back(n.v[2 * D + 2] == 1.0);
+  }
+  for (const MirrorPlane& q : planes) {  // images of the images too: the whole neighbourhood
+    const std::size_t count = p.x.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      Vec<D> x = p.x[k], v = p.v[k];
+      x[q.axis] = 2.0 * q.at - x[q.axis];
+      v[q.axis] = -v[q.axis];
+      p.x.push_back(x);
+      p.v.push_back(v);
+      p.vol.push_back(p.vol[k]);
+      p.h.push_back(p.h[k]);
+      p.gas.push_back(p.gas[k]);
+    }
+  }
+  return jet_metrics<D, Kernel>(p, axis, through, ds);
+}
+
+}  // namespace uwx
