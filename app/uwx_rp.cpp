@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,7 @@ const char* kSynopsis =
 
 struct Args {
   std::optional<double> p0, r0, charge, depth, c;
+  std::optional<double> wall, surface, far_field;  ///< the image model's distances [m]
   RpParams rp;
   BubbleConstants constants;
   RpOptions options;
@@ -130,6 +132,18 @@ void add_options(CLI::App& app, Args& a) {
   add_number(app, "--rtol", "T",
              fmt::format("relative tolerance of the integration (default {:g})", a.options.rtol),
              {"(no unit)", false}, into(a.options.rtol));
+  add_number(app, "--wall-distance", "M",
+             "a rigid wall at this distance from the centre: its image source in "
+             "Rayleigh-Plesset (Rattray 1951; the collapse time against 1 + 0.205/gamma)",
+             {"m", false}, to(a.wall));
+  add_number(app, "--surface-distance", "M",
+             "a free surface at this distance from the centre: its image sink in "
+             "Rayleigh-Plesset (the collapse time against 1 - 0.205/gamma)",
+             {"m", false}, to(a.surface));
+  add_number(
+      app, "--far-field", "M",
+      "a constant pressure P_ref at this radius instead of infinitely far (Rayleigh-Plesset)",
+      {"m", false}, to(a.far_field));
   app.add_option("--csv", a.csv,
                  "write the history t,R,Rdot,P_gas (Keller-Miksis's with "
                  "--keller-miksis) to FILE")
@@ -152,8 +166,18 @@ Args parse_args(int argc, char** argv) {
   if (a.c && !a.keller_miksis) throw cli::UsageError("--c: only with --keller-miksis");
   if (!a.csv.empty() && !(a.p0 || a.r0))
     throw cli::UsageError("--csv: needs a Rayleigh-Plesset run (give --R0 or --P0)");
+  if (a.wall && a.surface) throw cli::UsageError("--wall-distance: not with --surface-distance");
+  if ((a.wall || a.surface || a.far_field) && !(a.p0 || a.r0))
+    throw cli::UsageError(
+        "--wall-distance, --surface-distance, --far-field: need a "
+        "Rayleigh-Plesset run (give --R0 or --P0)");
   a.rp.depth = *a.depth;
   if (a.c) a.rp.c = *a.c;
+  if (a.wall || a.surface) {
+    a.rp.boundary = a.wall ? RpParams::Boundary::rigid_wall : RpParams::Boundary::free_surface;
+    a.rp.standoff = a.wall ? *a.wall : *a.surface;
+  }
+  if (a.far_field) a.rp.far_field = *a.far_field;
   return a;
 }
 
@@ -203,6 +227,9 @@ int run(const Args& a) {
     results.push_back(solve_rayleigh_plesset(rp, a.options));
     if (a.keller_miksis) {
       rp.keller_miksis = true;
+      // Keller-Miksis's liquid is unbounded: the image and far-field terms are RP's alone.
+      rp.boundary = RpParams::Boundary::none;
+      rp.far_field = std::numeric_limits<double>::infinity();
       heads.push_back("Keller-Miksis c=" + num(rp.c));
       results.push_back(solve_rayleigh_plesset(rp, a.options));
     }
@@ -246,6 +273,24 @@ int run(const Args& a) {
       "P at Rmax [Pa]", [](const RpResult& r) { return r.p_at_r_max; }, emp_p);
   row(
       "steps", [](const RpResult& r) { return static_cast<double>(r.steps); }, std::nullopt);
+
+  if (have_state && (a.wall || a.surface || a.far_field)) {
+    // A collapse from Rmax at rest: the Rayleigh time of Rmax and the prolongation factor.
+    const RpResult& r = results.front();
+    const double t_r = 0.915 * rp.r0 * std::sqrt(rp.rho / (rp.p_ref() - rp.p0));
+    fmt::print("\nimage model (Rayleigh-Plesset row): ");
+    if (a.wall || a.surface) {
+      const double gamma = a.rp.standoff / rp.r0;
+      fmt::print("{} at d = {} m, gamma = d / R0 = {}; ", a.wall ? "rigid wall" : "free surface",
+                 num(a.rp.standoff), num(gamma));
+      fmt::print("Rattray's first order k = 1 {} 0.205/gamma = {}; ", a.wall ? "+" : "-",
+                 num(1.0 + (a.wall ? 0.205 : -0.205) / gamma));
+    }
+    if (a.far_field) fmt::print("P_ref held at {} m; ", num(*a.far_field));
+    fmt::print(
+        "Rayleigh time T_R = 0.915 R0 sqrt(rho / (P_ref - P0)) = {} s, k = t_min / T_R = {}\n",
+        num(t_r), num(r.t_min / t_r));
+  }
 
   if (!a.csv.empty()) {
     // The run again, keeping its history, with at least 2000 points per period.

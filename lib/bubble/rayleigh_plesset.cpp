@@ -34,6 +34,15 @@ void check_params(const RpParams& p) {
   non_negative(p.mu, "viscosity");
   non_negative(p.sigma, "surface tension");
   if (p.keller_miksis) positive(p.c, "c");
+  const bool image = p.boundary != RpParams::Boundary::none;
+  if (image) positive(p.standoff, "the stand-off");
+  if (!(p.far_field > 0.0)) throw std::invalid_argument("the far-field radius must be positive");
+  if (p.keller_miksis && (image || std::isfinite(p.far_field)))
+    throw std::invalid_argument("a boundary's image and a far field are Rayleigh-Plesset terms");
+  if (image && p.standoff < p.r0)
+    throw std::invalid_argument("the stand-off must be at least R0 (the bubble would cross it)");
+  if (std::isfinite(p.far_field) && p.far_field <= 2.0 * (p.r0 + p.standoff))
+    throw std::invalid_argument("the far field must lie beyond the bubble and its image");
 }
 
 std::string at(double t, const State& y) {
@@ -49,11 +58,24 @@ double RpParams::gas_pressure(double r) const {
   return p0 * std::pow(r0 / r, 3.0 * gamma);  // thesis eq. 2.43
 }
 
+double RpParams::energy_factor_slope() const {
+  const double s = boundary == Boundary::rigid_wall ? 1.0 : -1.0;
+  const double image = boundary == Boundary::none ? 0.0 : s / (2.0 * standoff);
+  const double sources = boundary == Boundary::none ? 1.0 : 1.0 + s;
+  return image - (std::isfinite(far_field) ? sources / far_field : 0.0);
+}
+
+double RpParams::energy_factor(double r) const {
+  return 1.0 + energy_factor_slope() * r;
+}
+
 double RpParams::acceleration(double r, double rdot) const {
   const double pb = gas_pressure(r);
   const double p_liquid = pb - 2.0 * sigma / r - 4.0 * mu * rdot / r;
-  if (!keller_miksis)  // thesis eq. 2.44 solved for R''
-    return ((p_liquid - p_ref()) / rho - 1.5 * rdot * rdot) / r;
+  if (!keller_miksis) {  // thesis eq. 2.44 (F = 1) with the image terms, solved for R''
+    const double f = energy_factor(r), df = energy_factor_slope();
+    return ((p_liquid - p_ref()) / rho - (1.5 * f + 0.5 * r * df) * rdot * rdot) / (f * r);
+  }
   // Keller-Miksis: dp_L/dt = -3 gamma P_B R'/R + 2 sigma R'/R^2 - 4 mu (R''/R - R'^2/R^2); the
   // R'' of the viscous term moves to the left-hand side.
   const double m = rdot / c;

@@ -4,6 +4,15 @@
 //   P_B = P0 (R0 / R)^(3 gamma),   P_ref = P_atm + rho g D;
 // or, with the liquid's compressibility, Keller & Miksis (1980):
 //   (1 - R'/c) R R'' + 3/2 (1 - R'/(3c)) R'^2 = (1 + R'/c) (p_L - P_ref) / rho + R/(rho c) dp_L/dt.
+// Near a plane boundary at distance d (the bubble spherical and fixed, its image a source of
+// the same sign behind a rigid wall, of the opposite sign above a free surface: Rattray 1951,
+// Blake & Gibson 1987) the liquid's kinetic energy is 2 pi rho R^3 R'^2 F(R) with
+//   F = 1 + s R / (2 d) - N R / R_o,   s = +1 (wall), -1 (free surface),
+// the last term a liquid that ends at a constant pressure at R_o (N = 1 + s with an image: the
+// far field sees the bubble and its image as one source; 1 without), and Lagrange's equation is
+//   F R R'' + (3/2 F + R F'/2) R'^2 = (p_L - P_ref) / rho;
+// F = 1 is eq. 2.44. To first order in 1/gamma (gamma = d / Rmax) the empty cavity's collapse
+// takes 1 + s 0.205 / gamma times the Rayleigh time (Rattray 1951).
 // Integrated with Dormand-Prince 5(4) (bubble/dopri5.hpp) under error control; the extrema are the
 // zeros of R', located to round-off by re-taking the step with a shorter size (Illinois method).
 #include <cstddef>
@@ -24,11 +33,19 @@ struct RpParams {
   double sigma = 0.0;       ///< surface tension [N/m]
   bool keller_miksis = false;
   double c = 1500.0;  ///< liquid sound speed [m/s] (Keller-Miksis only)
+  /// A plane boundary at `standoff` [m] from the centre (Rayleigh-Plesset only): its image.
+  enum class Boundary { none, rigid_wall, free_surface } boundary = Boundary::none;
+  double standoff = 0.0;
+  /// The radius of a constant-pressure far field [m] (Rayleigh-Plesset only; inf: none).
+  double far_field = std::numeric_limits<double>::infinity();
 
   double p_ref() const { return p_atm + rho * g * depth; }
   double gas_pressure(double r) const;  // P_B, thesis eq. 2.43
   /// R'' at (R, R').
   double acceleration(double r, double rdot) const;
+  /// The kinetic-energy factor F(R) of the image and far-field terms and its derivative.
+  double energy_factor(double r) const;
+  double energy_factor_slope() const;
 };
 
 struct RpOptions {

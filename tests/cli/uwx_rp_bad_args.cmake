@@ -14,6 +14,12 @@ function(uwx_rp_bad label)
   endif()
 endfunction()
 
+uwx_rp_bad(wall_and_surface EXPECT "--wall-distance: not with --surface-distance"
+  ARGS --P0 5946.2 --R0 0.564057 --depth 3.5 --wall-distance 1.2 --surface-distance 1.2)
+uwx_rp_bad(wall_without_state EXPECT "need a Rayleigh-Plesset run (give --R0 or --P0)"
+  ARGS --charge 0.055 --depth 3.5 --wall-distance 1.2)
+uwx_rp_bad(wall_inside_bubble EXPECT "the stand-off must be at least R0"
+  ARGS --P0 5946.2 --R0 0.564057 --depth 3.5 --wall-distance 0.3)
 uwx_rp_bad(unknown_option EXPECT "unknown option --frobnicate" ARGS --frobnicate)
 uwx_rp_bad(empty_value EXPECT "--csv: needs a value after the =" ARGS --csv= --P0 5946.2 --R0 0.564057 --depth 3.5)
 uwx_rp_bad(not_a_number EXPECT "--P0: expected a number >= 0 in Pa, got \"abc\""

@@ -214,3 +214,62 @@ TEST(RayleighPlesset, BadParameters) {
 
 }  // namespace
 }  // namespace uwx::bubble
+
+namespace uwx::bubble {
+namespace {
+
+// A nearly empty cavity (P0 = 1e-4 dp) of Rmax = 1 m at rest, at stand-off gamma from a plane
+// boundary: the collapse time over the unbounded one's.
+double prolongation(RpParams::Boundary b, double gamma, double far_field = INFINITY) {
+  RpParams p;
+  p.r0 = 1.0;
+  p.p_atm = 1e5;
+  p.p0 = 10.0;
+  const double free = solve_rayleigh_plesset(p).t_min;
+  p.boundary = b;
+  p.standoff = gamma;
+  p.far_field = far_field;
+  return solve_rayleigh_plesset(p).t_min / free;
+}
+
+}  // namespace
+
+TEST(RayleighPlesset, AWallProlongsTheCollapseAsRattraySays) {
+  // To first order in 1/gamma, k = 1 + 0.205/gamma (Rattray 1951); the image model's next
+  // orders make it a little larger close to the wall.
+  for (const double g : {20.0, 50.0}) {
+    const double k = prolongation(RpParams::Boundary::rigid_wall, g);
+    EXPECT_NEAR((k - 1.0) * g, 0.205, 0.205 * 0.05) << "gamma " << g;
+  }
+  EXPECT_GT(prolongation(RpParams::Boundary::rigid_wall, 2.0), 1.09);
+  EXPECT_LT(prolongation(RpParams::Boundary::rigid_wall, 2.0), 1.11);
+}
+
+TEST(RayleighPlesset, AFreeSurfaceShortensItByAsMuch) {
+  for (const double g : {20.0, 50.0}) {
+    const double k = prolongation(RpParams::Boundary::free_surface, g);
+    EXPECT_NEAR((1.0 - k) * g, 0.205, 0.205 * 0.05) << "gamma " << g;
+  }
+}
+
+TEST(RayleighPlesset, AConstantPressureFarFieldTakesTheWallsImageWithIt) {
+  // A constant pressure at R_o shortens the collapse; with the wall's image twice as much (the
+  // far field sees both sources), so the wall's prolongation over the same far field shrinks:
+  // by 2 d / R_o to first order.
+  const double free_far = prolongation(RpParams::Boundary::none, 0.0, 10.0);
+  EXPECT_LT(free_far, 1.0);
+  const double wall = prolongation(RpParams::Boundary::rigid_wall, 3.0);
+  const double wall_far = prolongation(RpParams::Boundary::rigid_wall, 3.0, 20.0) /
+                          prolongation(RpParams::Boundary::none, 0.0, 20.0);
+  EXPECT_LT(wall_far, wall);
+  EXPECT_NEAR((wall_far - 1.0) / (wall - 1.0), 1.0 - 2.0 * 3.0 / 20.0, 0.05);
+  RpParams p;
+  p.r0 = 1.0;
+  p.p0 = 10.0;
+  p.keller_miksis = true;
+  p.boundary = RpParams::Boundary::rigid_wall;
+  p.standoff = 2.0;
+  EXPECT_THROW(solve_rayleigh_plesset(p), std::invalid_argument);  // a Rayleigh-Plesset term
+}
+
+}  // namespace uwx::bubble
