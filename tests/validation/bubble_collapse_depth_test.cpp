@@ -17,10 +17,8 @@
 #include <vector>
 
 #include "../unit/mpi_temp_dir.hpp"
-#include "io/case_config.hpp"
+#include "collapse_run.hpp"
 #include "io/csv.hpp"
-#include "io/yaml_reader.hpp"
-#include "stage/simulation.hpp"
 
 namespace uwx {
 
@@ -38,50 +36,15 @@ struct Minimum {
   std::size_t rows = 0, index = 0;
 };
 
-/// The time of the volume minimum as the vertex of the least-squares parabola through the rows
-/// whose radius is within 5 % of the smallest, around row k: at 3 particles across the radius
-/// the minimum is a plateau of a few ms, on which the smallest row alone moves by ~2 %.
-double parabola_vertex(const std::vector<std::pair<double, double>>& rows, std::size_t k) {
-  const auto radius = [&](std::size_t j) { return std::cbrt(rows[j].second); };
-  std::size_t lo = k, hi = k;
-  while (lo > 0 && radius(lo - 1) < 1.05 * radius(k)) --lo;
-  while (hi + 1 < rows.size() && radius(hi + 1) < 1.05 * radius(k)) ++hi;
-  if (hi - lo < 2) return rows[k].first;
-  // Normal equations of v = a + b s + c s^2, s = t - t_k.
-  double m[3][4] = {};
-  for (std::size_t j = lo; j <= hi; ++j) {
-    const double s = rows[j].first - rows[k].first, p[3] = {1.0, s, s * s};
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m[r][c] += p[r] * p[c];
-      m[r][3] += p[r] * rows[j].second;
-    }
-  }
-  for (int c = 0; c < 3; ++c)  // Gauss-Jordan elimination (the matrix is positive definite)
-    for (int r = 0; r < 3; ++r) {
-      if (r == c) continue;
-      const double f = m[r][c] / m[c][c];
-      for (int q = c; q < 4; ++q) m[r][q] -= f * m[c][q];
-    }
-  const double b = m[1][3] / m[1][1], c2 = m[2][3] / m[2][2];
-  return c2 > 0 ? rows[k].first - b / (2 * c2) : rows[k].first;
-}
-
 /// The case with `sets`, run into a fresh folder; the first volume minimum of its bubble.csv.
 Minimum run(const std::vector<std::string>& sets) {
   testing::TempDir dir({"out"});
-  YamlReader r = YamlReader::from_file(kCase);
-  for (const std::string& s : sets) r.set_override(s);
-  const CaseConfig cfg = read_case(r);
-  RunOptions opt;
-  opt.out_dir = (dir / "out").string();
-  opt.progress = false;
-  run_case(cfg, opt, MPI_COMM_WORLD);
+  run_case_into(kCase, sets, (dir / "out").string());
   const auto rows = read_csv_columns((dir / "out/bubble.csv").string(), 0, 1, MPI_COMM_WORLD);
   Minimum m;
   m.rows = rows.size();
   if (rows.empty()) return m;
-  for (std::size_t k = 1; k < rows.size(); ++k)
-    if (rows[k].second < rows[m.index].second) m.index = k;
+  m.index = smallest_row(rows);
   m.t = parabola_vertex(rows, m.index);
   m.volume = rows[m.index].second;
   m.v0 = rows[0].second;
