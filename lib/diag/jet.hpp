@@ -39,18 +39,22 @@ struct AxisParticles {
 };
 
 /// The jet metrics of the particles `p` (their mirror images included) on the axis along
-/// coordinate `axis` through `through` (its other coordinates), sampled every `ds`. Kernel is
-/// the SPH kernel type, evaluated at each particle's own h.
+/// coordinate `axis` through `through` (its other coordinates), sampled every `ds` (0: a fifth
+/// of the smallest h of the gas, a quarter of its spacing at h = 1.3 dx). Kernel is the SPH
+/// kernel type, evaluated at each particle's own h.
 template <int D, class Kernel>
-JetMetrics jet_metrics(const AxisParticles<D>& p, int axis, const Vec<D>& through, double ds) {
+JetMetrics jet_metrics(const AxisParticles<D>& p, int axis, const Vec<D>& through,
+                       double ds = 0.0) {
   JetMetrics m;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, h_min = lo;
   for (std::size_t k = 0; k < p.x.size(); ++k)
     if (p.gas[k]) {
       lo = std::min(lo, p.x[k][axis] - Kernel::support * p.h[k]);
       hi = std::max(hi, p.x[k][axis] + Kernel::support * p.h[k]);
+      h_min = std::min(h_min, p.h[k]);
     }
   if (!(lo < hi)) return m;
+  if (!(ds > 0.0)) ds = 0.2 * h_min;
   std::vector<Kernel> w;
   w.reserve(p.x.size());
   for (const double h : p.h) w.emplace_back(h);
@@ -111,8 +115,9 @@ int symmetry_axis(const std::vector<MirrorPlane>& planes, Vec<D>* through) {
 }
 
 /// jet_metrics over the owned particles of all ranks within a kernel support of the axis,
-/// gathered in id order and mirrored across `planes` (collective; the same on every rank). `gas`
-/// picks the bubble's particles; every other particle counts as liquid.
+/// gathered in id order and mirrored across `planes` (collective; the same on every rank), the
+/// axis sampled every `ds` (0: from the gas's smallest h). `gas` picks the bubble's particles;
+/// every other particle counts as liquid.
 template <int D, class Kernel>
 JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>& planes, int axis,
                        const Vec<D>& through, double ds, MPI_Comm comm, BubbleGas gas = {}) {

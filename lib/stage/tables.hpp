@@ -124,6 +124,14 @@ inline double wall_spacing(const CaseConfig& c) {
   return q.enabled ? std::ldexp(c.spacing, -q.level) : c.spacing;
 }
 
+/// The mirror walls of output.bubble_symmetry as planes.
+inline std::vector<MirrorPlane> symmetry_planes(const CaseConfig& c) {
+  std::vector<MirrorPlane> planes;
+  for (const int face : c.bubble_symmetry)
+    planes.push_back({face / 2, face % 2 == 0 ? c.lo[face / 2] : c.hi[face / 2]});
+  return planes;
+}
+
 /// bubble.csv: the gas region's volume, equivalent radius, centroid, rise velocity,
 /// circularity, extent, mean gas pressure and the liquid particles at the cavitation cut-off.
 /// With time.stop_at: rebound, the run ends past the bubble's second volume maximum.
@@ -140,10 +148,8 @@ class BubbleTable : public Table {
         comm_(comm),
         dx_(wall_spacing(cfg)),
         colour_kernel_(2.0 * dx_),
-        gas_{cfg.bubble_material} {
-    for (const int face : cfg.bubble_symmetry)  // output.bubble_symmetry: faces -> planes
-      planes_.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
-  }
+        planes_(symmetry_planes(cfg)),
+        gas_{cfg.bubble_material} {}
   std::string file_name() const override { return "bubble.csv"; }
   std::vector<std::string> columns() const override {
     std::vector<std::string> c{"t", "volume", "radius_equiv", "x_c"};
@@ -205,16 +211,14 @@ template <int D, class S>
 class JetTable : public Table {
  public:
   using K = typename S::KernelType;
-  // The axis is sampled at a quarter of the spacing at the wall (its level's when refined along
-  // the interface); measure_bubble draws no contour here, so its kernel is not used.
+  // The axis is sampled at a quarter of the finest gas spacing on it (refined or not);
+  // measure_bubble draws no contour here, so its kernel is not used.
   JetTable(const S& s, const CaseConfig& cfg, MPI_Comm comm)
       : s_(s),
         comm_(comm),
-        ds_(0.25 * wall_spacing(cfg)),
         no_contour_(1.0),
-        gas_{cfg.bubble_material} {
-    for (const int face : cfg.bubble_symmetry)
-      planes_.push_back({face / 2, face % 2 == 0 ? cfg.lo[face / 2] : cfg.hi[face / 2]});
+        gas_{cfg.bubble_material},
+        planes_(symmetry_planes(cfg)) {
     axis_ = symmetry_axis<D>(planes_, &through_);
   }
   std::string file_name() const override { return "jet.csv"; }
@@ -224,7 +228,7 @@ class JetTable : public Table {
   }
   std::vector<double> row() override {
     const JetMetrics j =
-        measure_jet<D, K>(s_.particles(), planes_, axis_, through_, ds_, comm_, gas_);
+        measure_jet<D, K>(s_.particles(), planes_, axis_, through_, 0.0, comm_, gas_);
     const BubbleMetrics b = measure_bubble(s_.particles(), no_contour_, 0.0, comm_, planes_, gas_);
     return {s_.time(),
             j.pole_lo,
@@ -241,7 +245,6 @@ class JetTable : public Table {
  private:
   const S& s_;
   MPI_Comm comm_;
-  double ds_;
   K no_contour_;
   BubbleGas gas_;
   std::vector<MirrorPlane> planes_;

@@ -73,8 +73,9 @@ TEST(Jet, TwoBubblesAreTwoSegments) {
     const double r2 = x[0] * x[0] + x[2] * x[2];
     return r2 < 0.1 * 0.1 && (std::abs(x[1] - 0.25) < 0.11 || std::abs(x[1] - 0.75) < 0.11);
   });
-  // Gas particles at y = 0.15 ... 0.35 and 0.65 ... 0.85: the edges half a spacing beyond.
-  const JetMetrics m = jet_metrics<3, K>(p, 1, Vec<3>::Zero(), 0.25 * kDx);
+  // Gas particles at y = 0.15 ... 0.35 and 0.65 ... 0.85: the edges half a spacing beyond. The
+  // axis sampled at its default step (a fifth of the gas's h).
+  const JetMetrics m = jet_metrics<3, K>(p, 1, Vec<3>::Zero());
   EXPECT_EQ(m.segments, 2);
   EXPECT_NEAR(m.pole_lo, 0.14, 0.25 * kDx);
   EXPECT_NEAR(m.pole_hi, 0.86, 0.25 * kDx);
