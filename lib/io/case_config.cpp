@@ -427,16 +427,8 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     r.fail(static_cast<const YAML::Node&>(root)["time"]["stop_at"], "time.stop_at",
            "rebound follows the gas volume of bubble.csv: the case needs a gas and "
            "output.bubble: true");
-  if (r.has(o, "bubble_material")) {
-    const std::string gas = name(r, o, "output", "bubble_material");
-    for (std::size_t k = 0; k < c.materials.size(); ++k)
-      if (c.materials[k].name == gas) c.bubble_material = static_cast<int>(k);
-    if (c.bubble_material < 0)
-      r.fail(o["bubble_material"], "output.bubble_material", "no material named \"" + gas + "\"");
-    if (c.materials[static_cast<std::size_t>(c.bubble_material)].phase != MaterialPhase::gas)
-      r.fail(o["bubble_material"], "output.bubble_material",
-             "material \"" + gas + "\" is not phase: gas");
-  }
+  if (r.has(o, "bubble_material"))
+    c.bubble_material = gas_material(r, o, "output", "bubble_material", c.materials);
   c.jet = boolean(r, o, "output", "jet");
   if (r.has(o, "bubble_symmetry")) read_bubble_symmetry(r, o, c);
   if (!c.jet) return;

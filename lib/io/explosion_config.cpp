@@ -150,12 +150,8 @@ void read_charge(YamlReader& r, YAML::Node& root, CaseConfig& c) {
       r.fail(cq["centre"], "charge.centre",
              std::string("is outside the domain along ") + axis_name(d) + " (domain is [" +
                  fmt_g(c.lo[d]) + ", " + fmt_g(c.hi[d]) + "] m)");
-  ch.gas = name(r, q, "charge", "gas");
-  for (std::size_t k = 0; k < c.materials.size(); ++k)
-    if (c.materials[k].name == ch.gas) ch.gas_index = static_cast<int>(k);
-  if (ch.gas_index < 0) r.fail(cq["gas"], "charge.gas", "no material named \"" + ch.gas + "\"");
-  if (c.materials[ch.gas_index].phase != MaterialPhase::gas)
-    r.fail(cq["gas"], "charge.gas", "material \"" + ch.gas + "\" is not phase: gas");
+  ch.gas_index = gas_material(r, cq, "charge", "gas", c.materials);
+  ch.gas = c.materials[static_cast<std::size_t>(ch.gas_index)].name;
   read_criterion(r, q, "charge", ch.transition);
   ch.start_at_transition = choice(r, q, "charge", "bubble_start") == "transition";
   if (ch.start_at_transition && c.materials[ch.gas_index].eos != EosType::polytropic)

@@ -71,6 +71,19 @@ std::string name(YamlReader& r, const YAML::Node& map, const std::string& path,
   return r.get_string(map, path, key);
 }
 
+int gas_material(YamlReader& r, const YAML::Node& map, const std::string& path,
+                 const std::string& key, const std::vector<MaterialConfig>& materials) {
+  const std::string gas = name(r, map, path, key);
+  int index = -1;
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].name == gas) index = static_cast<int>(k);
+  const std::string full = path + "." + key;
+  if (index < 0) r.fail(map[key], full, "no material named \"" + gas + "\"");
+  if (materials[static_cast<std::size_t>(index)].phase != MaterialPhase::gas)
+    r.fail(map[key], full, "material \"" + gas + "\" is not phase: gas");
+  return index;
+}
+
 std::array<double, 3> vector(YamlReader& r, const YAML::Node& map, const std::string& path,
                              const std::string& key, int n) {
   return r.get_vector(map, path, key, n, range(spec(path, key, KeyType::vector)));

@@ -5,7 +5,9 @@
 // number_alt picks the schema's second default (alt, where alt_when holds).
 #include <array>
 #include <string>
+#include <vector>
 
+#include "io/case_config.hpp"
 #include "io/case_schema.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -32,6 +34,10 @@ bool boolean_or(YamlReader& r, YAML::Node& map, const std::string& path, const s
 std::string choice(YamlReader& r, YAML::Node& map, const std::string& path, const std::string& key);
 std::string name(YamlReader& r, const YAML::Node& map, const std::string& path,
                  const std::string& key);
+/// A name that must be a `phase: gas` material of `materials`: its index (ConfigError naming
+/// the key otherwise).
+int gas_material(YamlReader& r, const YAML::Node& map, const std::string& path,
+                 const std::string& key, const std::vector<MaterialConfig>& materials);
 /// A required list of n numbers (n = the case's dimension).
 std::array<double, 3> vector(YamlReader& r, const YAML::Node& map, const std::string& path,
                              const std::string& key, int n);
