@@ -153,18 +153,14 @@ JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>&
     p.h.push_back(n.v[2 * D + 1]);
     p.gas.push_back(n.v[2 * D + 2] == 1.0);
   }
-  for (const MirrorPlane& q : planes) {  // images of the images too: the whole neighbourhood
-    const std::size_t count = p.x.size();
-    for (std::size_t k = 0; k < count; ++k) {
-      Vec<D> x = p.x[k], v = p.v[k];
-      x[q.axis] = 2.0 * q.at - x[q.axis];
-      v[q.axis] = -v[q.axis];
-      p.x.push_back(x);
-      p.v.push_back(v);
-      p.vol.push_back(p.vol[k]);
-      p.h.push_back(p.h[k]);
-      p.gas.push_back(p.gas[k]);
-    }
+  // The images (of the images too: the whole neighbourhood); each plane appends a copy of all
+  // particles so far in their order, so h and the phase repeat as they stand.
+  add_mirror_images<D>(p.x, p.v, p.vol, planes);
+  for (std::size_t q = 0; q < planes.size(); ++q) {
+    const std::vector<double> h = p.h;
+    const std::vector<std::uint8_t> gas_flag = p.gas;
+    p.h.insert(p.h.end(), h.begin(), h.end());
+    p.gas.insert(p.gas.end(), gas_flag.begin(), gas_flag.end());
   }
   return jet_metrics<D, Kernel>(p, axis, through, ds);
 }
