@@ -431,8 +431,14 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
     c.bubble_material = gas_material(r, o, "output", "bubble_material", c.materials);
   c.jet = boolean(r, o, "output", "jet");
   if (r.has(o, "bubble_symmetry")) read_bubble_symmetry(r, o, c);
+}
+
+/// output.jet's needs, once the charge (whose bubble stage makes the gas) is read.
+void check_jet(YamlReader& r, YAML::Node& root, const CaseConfig& c) {
   if (!c.jet) return;
-  if (!c.has_gas()) r.fail(o["jet"], "output.jet", "jet.csv follows the gas: the case has none");
+  const YAML::Node o = static_cast<const YAML::Node&>(root)["output"];
+  if (!c.has_gas() && !c.charge.enabled)
+    r.fail(o["jet"], "output.jet", "jet.csv follows the gas: the case has none");
   // The axis is where the symmetry planes meet: D - 1 planes normal to distinct coordinates.
   std::vector<bool> normal(static_cast<std::size_t>(c.dimension), false);
   for (const int face : c.bubble_symmetry) normal[static_cast<std::size_t>(face / 2)] = true;
@@ -557,6 +563,7 @@ CaseConfig read_case(YamlReader& r) {
   read_refinement(r, root, c);
   read_transition(r, root, c);
   read_charge(r, root, c);
+  check_jet(r, root, c);
   if (c.charge.enabled) check_cavitation_default(r, root, c);
   read_checkpoint(r, root, c);
   r.finish();

@@ -1,0 +1,30 @@
+# Every case file under inputs/ passes `uwx --check` (exit 0, no warning, nothing written): the
+# shipped inputs stay valid as the schema and its checks change (e.g. output.jet with a charge,
+# whose bubble stage makes the gas).
+#   cmake -DUWX=path/to/uwx -DSRC=source/dir -DWORK=scratch/dir -P inputs_check.cmake
+cmake_policy(VERSION 3.25)
+if(NOT UWX OR NOT SRC OR NOT WORK)
+  message(FATAL_ERROR "usage: cmake -DUWX=path/to/uwx -DSRC=source/dir -DWORK=dir -P inputs_check.cmake")
+endif()
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+file(GLOB cases "${SRC}/inputs/*.yaml")
+list(LENGTH cases n)
+if(n LESS 30)
+  message(FATAL_ERROR "inputs_check: ${n} case files under ${SRC}/inputs, expected at least 30")
+endif()
+set(failures "")
+foreach(case ${cases})
+  get_filename_component(name "${case}" NAME)
+  execute_process(COMMAND "${UWX}" "${case}" --check -o "${WORK}/out" WORKING_DIRECTORY "${WORK}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(GLOB_RECURSE written LIST_DIRECTORIES true "${WORK}/*")
+  if(NOT rc EQUAL 0 OR err MATCHES "warning" OR written)
+    string(APPEND failures "\n  ${name}: exit ${rc}; stderr: ${err}; wrote: ${written}")
+    file(REMOVE_RECURSE ${written})
+  endif()
+endforeach()
+if(failures)
+  message(FATAL_ERROR "inputs_check: failed:${failures}")
+endif()
+message("inputs_check: ${n} case files pass --check")
