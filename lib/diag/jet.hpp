@@ -8,6 +8,10 @@
 // gas or two gas segments. The axis is where the symmetry planes of output.bubble_symmetry meet
 // (two planes in 3D, one in 2D); the particles within a kernel support of it are gathered in id
 // order with their mirror images, so the result does not depend on the rank count.
+// The Kelvin impulse of the bubble, I = rho ∮_S phi n dS (Benjamin & Ellis 1966; Blake 1988),
+// is taken as that of a sphere of the bubble's volume V translating at its centroid's velocity
+// U, I = rho V U / 2 (the added mass rho V / 2 times U): without the image of a wall or surface,
+// whose part rho V u_image vanishes with V, so that it is the whole impulse at the collapse.
 #include <mpi.h>
 
 #include <algorithm>
@@ -28,13 +32,23 @@ struct JetMetrics {
   double v_hi = std::numeric_limits<double>::quiet_NaN();     ///< axial velocity at pole_hi [m/s]
   double gas_on_axis = 0.0;  ///< total length of the axis with f > 1/2 [m]
   int segments = 0;          ///< gas segments on the axis: 1 until the jet pierces the bubble
+  /// Volume-weighted mean density of the liquid within a kernel support of the axis, over the
+  /// gas's extent along it (the liquid about the bubble) [kg/m^3].
+  double rho_liquid = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Particles near the axis: positions, velocities, volumes, smoothing lengths and whether gas.
+/// The Kelvin impulse of a sphere of volume V translating at U in a liquid of density rho:
+/// its added mass rho V / 2 times U (Benjamin & Ellis 1966; Blake 1988 eq. 2.4 for a sphere).
+inline double kelvin_impulse_sphere(double rho, double volume, double u) {
+  return 0.5 * rho * volume * u;
+}
+
+/// Particles near the axis: positions, velocities, volumes, smoothing lengths, densities and
+/// whether gas.
 template <int D>
 struct AxisParticles {
   std::vector<Vec<D>> x, v;
-  std::vector<double> vol, h;
+  std::vector<double> vol, h, rho;
   std::vector<std::uint8_t> gas;
 };
 
@@ -55,6 +69,15 @@ JetMetrics jet_metrics(const AxisParticles<D>& p, int axis, const Vec<D>& throug
     }
   if (!(lo < hi)) return m;
   if (!(ds > 0.0)) ds = 0.2 * h_min;
+  if (p.rho.size() == p.x.size()) {
+    double v = 0.0, vr = 0.0;
+    for (std::size_t k = 0; k < p.x.size(); ++k)
+      if (!p.gas[k] && p.x[k][axis] >= lo && p.x[k][axis] <= hi) {
+        v += p.vol[k];
+        vr += p.vol[k] * p.rho[k];
+      }
+    if (v > 0.0) m.rho_liquid = vr / v;
+  }
   std::vector<Kernel> w;
   w.reserve(p.x.size());
   for (const double h : p.h) w.emplace_back(h);
@@ -121,7 +144,7 @@ int symmetry_axis(const std::vector<MirrorPlane>& planes, Vec<D>* through) {
 template <int D, class Kernel>
 JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>& planes, int axis,
                        const Vec<D>& through, double ds, MPI_Comm comm, BubbleGas gas = {}) {
-  constexpr int K = 2 * D + 3;  // x, v, volume, h, gas
+  constexpr int K = 2 * D + 4;  // x, v, volume, h, gas, density
   std::vector<IdValues<K>> mine;
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     double r2 = 0.0;
@@ -138,6 +161,7 @@ JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>&
     n.v[2 * D] = ps.vol[i];
     n.v[2 * D + 1] = ps.h[i];
     n.v[2 * D + 2] = gas(ps.phase[i], ps.mat[i]) ? 1.0 : 0.0;
+    n.v[2 * D + 3] = ps.rho[i];
     mine.push_back(n);
   }
   AxisParticles<D> p;
@@ -152,14 +176,16 @@ JetMetrics measure_jet(const ParticleSet<D>& ps, const std::vector<MirrorPlane>&
     p.vol.push_back(n.v[2 * D]);
     p.h.push_back(n.v[2 * D + 1]);
     p.gas.push_back(n.v[2 * D + 2] == 1.0);
+    p.rho.push_back(n.v[2 * D + 3]);
   }
   // The images (of the images too: the whole neighbourhood); each plane appends a copy of all
-  // particles so far in their order, so h and the phase repeat as they stand.
+  // particles so far in their order, so h, the density and the phase repeat as they stand.
   add_mirror_images<D>(p.x, p.v, p.vol, planes);
   for (std::size_t q = 0; q < planes.size(); ++q) {
-    const std::vector<double> h = p.h;
+    const std::vector<double> h = p.h, rho = p.rho;
     const std::vector<std::uint8_t> gas_flag = p.gas;
     p.h.insert(p.h.end(), h.begin(), h.end());
+    p.rho.insert(p.rho.end(), rho.begin(), rho.end());
     p.gas.insert(p.gas.end(), gas_flag.begin(), gas_flag.end());
   }
   return jet_metrics<D, Kernel>(p, axis, through, ds);

@@ -223,8 +223,8 @@ class JetTable : public Table {
   }
   std::string file_name() const override { return "jet.csv"; }
   std::vector<std::string> columns() const override {
-    return {"t",           "pole_lo",  "pole_hi",  "v_lo",       "v_hi",
-            "gas_on_axis", "segments", "centroid", "v_centroid", "radius_equiv"};
+    return {"t",        "pole_lo",  "pole_hi",    "v_lo",         "v_hi",       "gas_on_axis",
+            "segments", "centroid", "v_centroid", "radius_equiv", "rho_liquid", "kelvin"};
   }
   std::vector<double> row() override {
     const JetMetrics j =
@@ -239,7 +239,9 @@ class JetTable : public Table {
             static_cast<double>(j.segments),
             b.centroid[axis_],
             b.velocity[axis_],
-            b.radius_equiv};
+            b.radius_equiv,
+            j.rho_liquid,
+            kelvin_impulse_sphere(j.rho_liquid, b.volume, b.velocity[axis_])};
   }
 
  private:

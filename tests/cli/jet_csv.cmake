@@ -29,7 +29,7 @@ file(STRINGS "${WORK}/np1/jet.csv" lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
 if(NOT header STREQUAL
-   "t,pole_lo,pole_hi,v_lo,v_hi,gas_on_axis,segments,centroid,v_centroid,radius_equiv")
+   "t,pole_lo,pole_hi,v_lo,v_hi,gas_on_axis,segments,centroid,v_centroid,radius_equiv,rho_liquid,kelvin")
   fail("header is \"${header}\"")
 endif()
 if(NOT n EQUAL 12)  # header, t = 0, 0.001, ..., 0.01
@@ -44,6 +44,12 @@ list(GET first 6 segments)
 if(lo LESS 0.2 OR lo GREATER 0.93 OR hi LESS 1.33 OR hi GREATER 2.05 OR NOT segments EQUAL 1)
   fail("the first row's poles are ${lo}, ${hi} with ${segments} segment(s), expected about "
        "0.564 and 1.692 with 1")
+endif()
+# The liquid about the bubble at the water's density; at rest, no Kelvin impulse.
+list(GET first 10 rho)
+list(GET first 11 kelvin)
+if(rho LESS 995 OR rho GREATER 1005 OR NOT kelvin EQUAL 0)
+  fail("the first row's rho_liquid is ${rho} and kelvin ${kelvin}, expected about 1000 and 0")
 endif()
 file(READ "${WORK}/np1/jet.csv" one)
 file(READ "${WORK}/np3/jet.csv" three)

@@ -2,7 +2,8 @@
 // (to the lattice), one gas segment as long as the diameter and the poles' velocities those of
 // the particles; a liquid column through the sphere (a pierced, toroidal bubble) leaves no gas on
 // the axis, two gas spheres give two segments; a quarter with its two symmetry planes gives the
-// whole sphere's figures.
+// whole sphere's figures; the liquid's density about the bubble is that of the liquid, and the
+// Kelvin impulse of a translating sphere its added mass rho V / 2 times its velocity.
 #include "diag/jet.hpp"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,7 @@ AxisParticles<3> lattice(double lo, double hi, GasFn&& is_gas) {
         p.vol.push_back(kDx * kDx * kDx);
         p.h.push_back(1.3 * kDx);
         p.gas.push_back(gas);
+        p.rho.push_back(gas ? 10.0 : 998.0);
       }
   return p;
 }
@@ -56,6 +58,18 @@ TEST(Jet, PolesOfASphere) {
   EXPECT_LT(m.v_hi, 0.0);
   EXPECT_GT(m.v_hi, -10.0 * (kYc + kR));
   EXPECT_NEAR(m.v_hi / m.v_lo, (kYc + kR) / (kYc - kR), 0.25 * (kYc + kR) / (kYc - kR));
+}
+
+TEST(Jet, TheLiquidAboutTheBubbleAndTheKelvinImpulse) {
+  AxisParticles<3> p = lattice(-0.3, 0.3, [](const Vec<3>& x) { return in_sphere(x, kYc); });
+  // Liquid far along the axis (beyond the gas's reach) at another density does not count.
+  for (std::size_t k = 0; k < p.x.size(); ++k)
+    if (p.x[k][1] > 0.9) p.rho[k] = 1200.0;
+  const JetMetrics m = jet_metrics<3, K>(p, 1, Vec<3>::Zero(), 0.25 * kDx);
+  EXPECT_NEAR(m.rho_liquid, 998.0, 1e-9);
+  // A sphere of 0.1 m^3 at 2 m/s in water: added mass 49.9 kg, impulse 99.8 N s.
+  EXPECT_NEAR(kelvin_impulse_sphere(998.0, 0.1, 2.0), 99.8, 1e-12);
+  EXPECT_NEAR(kelvin_impulse_sphere(998.0, 0.1, -2.0), -99.8, 1e-12);
 }
 
 TEST(Jet, APiercedBubbleHasNoGasOnTheAxis) {
@@ -93,6 +107,7 @@ TEST(Jet, AQuarterGivesTheWhole) {
     ps.v.push_back(whole.v[k]);
     ps.vol.push_back(whole.vol[k]);
     ps.h.push_back(whole.h[k]);
+    ps.rho.push_back(whole.rho[k]);
     ps.phase.push_back(static_cast<std::uint8_t>(whole.gas[k] ? Phase::gas : Phase::water));
     ps.mat.push_back(0);
     ps.id.push_back(ps.id.size());
@@ -107,6 +122,7 @@ TEST(Jet, AQuarterGivesTheWhole) {
   EXPECT_NEAR(q.pole_lo, m.pole_lo, 1e-12);
   EXPECT_NEAR(q.pole_hi, m.pole_hi, 1e-12);
   EXPECT_NEAR(q.v_hi, m.v_hi, 1e-12);
+  EXPECT_NEAR(q.rho_liquid, m.rho_liquid, 1e-9);
 }
 
 TEST(Jet, TheAxisOfThePlanes) {
