@@ -290,6 +290,26 @@ int run(const Args& a) {
     fmt::print(
         "Rayleigh time T_R = 0.915 R0 sqrt(rho / (P_ref - P0)) = {} s, k = t_min / T_R = {}\n",
         num(t_r), num(r.t_min / t_r));
+    if (a.wall || a.surface) {
+      // The Rayleigh-Plesset row again (rp may be Keller-Miksis's now), with its history.
+      RpParams image = rp;
+      image.keller_miksis = false;
+      image.boundary = a.rp.boundary;
+      image.far_field = a.rp.far_field;
+      RpOptions o = a.options;
+      o.history = true;
+      o.max_step = r.t_min / 20000.0;
+      const RpResult h = solve_rayleigh_plesset(image, o);
+      const double impulse = image_kelvin_impulse(image, h.history, h.t_min);
+      const double unit = rp.r0 * rp.r0 * rp.r0 * std::sqrt(rp.rho * (rp.p_ref() - rp.p0));
+      const double gamma = a.rp.standoff / rp.r0;
+      fmt::print(
+          "Kelvin impulse by t_min (the image's, Blake & Cerone 1982; > 0 towards the boundary): "
+          "I = {} N s = {} R0^3 sqrt(rho (P_ref - P0)); Supponen et al. 2016's collapse half "
+          "of 4.789 zeta, zeta = 0.195/gamma^2: {}\n",
+          num(impulse), num(impulse / unit),
+          num((a.wall ? 1.0 : -1.0) * 0.5 * 4.789 * 0.195 / (gamma * gamma)));
+    }
   }
 
   if (!a.csv.empty()) {

@@ -4,7 +4,7 @@
 # Rayleigh field of the bubble at rest, ambient P_ref = 135660 Pa, the hydrostatic pressure at
 # 3.5 m; read its header for the model), its centre d = 1.128114 m above the wall y = 0. No
 # gravity: the wall's effect alone, as in the image-source models it is compared with (Rattray
-# 1951: the collapse takes k = 1 + 0.205/gamma times the Rayleigh time; tools/jet_reference.py).
+# 1951: the collapse takes k = 1 + 0.205/gamma times the Rayleigh time; uwx-rp --wall-distance).
 # Model: a quarter, the axis x = z = 0 on the intersection of two symmetry planes (free-slip
 # mirror walls x_lo, z_lo; output.bubble_symmetry), the wall y_lo free-slip (inviscid).
 # The far field: the water reaches 14.4 m (25.5 Rmax) from the axis, the wall and the centre,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -191,6 +192,25 @@ RpResult solve_rayleigh_plesset(const RpParams& p, const RpOptions& opt) {
   }
   res.p_at_r_max = p.gas_pressure(res.r_max);
   return res;
+}
+
+double image_kelvin_impulse(const RpParams& p, const std::vector<RpSample>& history, double t_end) {
+  if (p.boundary == RpParams::Boundary::none) return 0.0;
+  const double s = p.boundary == RpParams::Boundary::rigid_wall ? 1.0 : -1.0;
+  const auto force = [&](const RpSample& q) {
+    const double m = q.r * q.r * q.rdot;  // the source strength R^2 R'
+    return s * std::numbers::pi * p.rho * m * m / (p.standoff * p.standoff);
+  };
+  double impulse = 0.0;
+  for (std::size_t k = 1; k < history.size() && history[k - 1].t < t_end; ++k) {
+    const RpSample& a = history[k - 1];
+    const RpSample& b = history[k];
+    const double tb = std::min(b.t, t_end);
+    const double fb =
+        b.t <= t_end ? force(b) : force(a) + (force(b) - force(a)) * (tb - a.t) / (b.t - a.t);
+    impulse += 0.5 * (force(a) + fb) * (tb - a.t);
+  }
+  return impulse;
 }
 
 }  // namespace uwx::bubble

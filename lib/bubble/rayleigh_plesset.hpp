@@ -77,4 +77,15 @@ struct RpResult {
 /// the step count runs out or the step underflows (a collapse to R -> 0 without enough gas).
 RpResult solve_rayleigh_plesset(const RpParams& p, const RpOptions& opt = {});
 
+/// The Kelvin impulse that the boundary's image gives the bubble from the history's start to
+/// t_end [N s], along the normal towards the boundary (> 0: towards a rigid wall; < 0: away from
+/// a free surface). The image, a source of the bubble's strength m = R^2 R' at 2 d, makes the
+/// flow m / (2 d)^2 at the bubble, and the force on a source of flux 4 pi m in a stream U is
+/// -rho 4 pi m U (Lagally), so dI/dt = s pi rho R^4 R'^2 / d^2 (Blake & Cerone 1982, Blake
+/// 1988; first order in 1/gamma). Over a Rayleigh collapse it is 0.467 Rmax^3 sqrt(rho dp) /
+/// gamma^2, half the whole life's 4.789 zeta with zeta = 0.195 / gamma^2 (Supponen et al. 2016).
+/// The trapezoid rule over the samples (RpOptions::history, with a bounded max_step); 0 without
+/// a boundary.
+double image_kelvin_impulse(const RpParams& p, const std::vector<RpSample>& history, double t_end);
+
 }  // namespace uwx::bubble

@@ -252,6 +252,32 @@ TEST(RayleighPlesset, AFreeSurfaceShortensItByAsMuch) {
   }
 }
 
+TEST(RayleighPlesset, TheImagesKelvinImpulseOverACollapse) {
+  // A nearly empty cavity far from the boundary (gamma = 50, where the image hardly changes
+  // R(t)): I gamma^2 / (Rmax^3 sqrt(rho dp)) = pi sqrt(2/3) B(7/6, 3/2) / 3 = 0.4672 over the
+  // Rayleigh collapse (from R^4 R'^2 = (2 dp / 3 rho) Rmax^3 R (1 - R^3 / Rmax^3)), towards a
+  // wall and away from a free surface; none without a boundary.
+  for (const auto b : {RpParams::Boundary::rigid_wall, RpParams::Boundary::free_surface}) {
+    RpParams p;
+    p.r0 = 1.0;
+    p.p_atm = 1e5;
+    p.p0 = 10.0;
+    p.boundary = b;
+    p.standoff = 50.0;
+    RpOptions o;
+    o.history = true;
+    o.max_step = 1e-5;
+    const RpResult r = solve_rayleigh_plesset(p, o);
+    const double unit = std::sqrt(p.rho * (p.p_ref() - p.p0)) / (50.0 * 50.0);
+    const double sign = b == RpParams::Boundary::rigid_wall ? 1.0 : -1.0;
+    EXPECT_NEAR(sign * image_kelvin_impulse(p, r.history, r.t_min) / unit, 0.4672, 0.4672 * 0.01);
+    // Half of it by the time R has fallen to ~0.8 Rmax is far from right: most comes late.
+    EXPECT_LT(sign * image_kelvin_impulse(p, r.history, 0.5 * r.t_min) / unit, 0.2);
+    p.boundary = RpParams::Boundary::none;
+    EXPECT_EQ(image_kelvin_impulse(p, r.history, r.t_min), 0.0);
+  }
+}
+
 TEST(RayleighPlesset, AConstantPressureFarFieldTakesTheWallsImageWithIt) {
   // A constant pressure at R_o shortens the collapse; with the wall's image twice as much (the
   // far field sees both sources), so the wall's prolongation over the same far field shrinks:
