@@ -271,7 +271,7 @@ TEST(RayleighPlesset, TheImagesKelvinImpulseOverACollapse) {
     const double unit = std::sqrt(p.rho * (p.p_ref() - p.p0)) / (50.0 * 50.0);
     const double sign = b == RpParams::Boundary::rigid_wall ? 1.0 : -1.0;
     EXPECT_NEAR(sign * image_kelvin_impulse(p, r.history, r.t_min) / unit, 0.4672, 0.4672 * 0.01);
-    // Half of it by the time R has fallen to ~0.8 Rmax is far from right: most comes late.
+    // Most of it comes late: by half the collapse time (R still ~0.87 Rmax) less than 0.2.
     EXPECT_LT(sign * image_kelvin_impulse(p, r.history, 0.5 * r.t_min) / unit, 0.2);
     p.boundary = RpParams::Boundary::none;
     EXPECT_EQ(image_kelvin_impulse(p, r.history, r.t_min), 0.0);
