@@ -10,8 +10,10 @@
 // order with their mirror images, so the result does not depend on the rank count.
 // The Kelvin impulse of the bubble, I = rho ∮_S phi n dS (Benjamin & Ellis 1966; Blake 1988),
 // is taken as that of a sphere of the bubble's volume V translating at its centroid's velocity
-// U, I = rho V U / 2 (the added mass rho V / 2 times U): without the image of a wall or surface,
-// whose part rho V u_image vanishes with V, so that it is the whole impulse at the collapse.
+// U, I = rho V U / 2 (the added mass rho V / 2 times U). It leaves out the part of the flow that
+// a wall's or surface's image makes at the bubble (of order rho V u_image): most of the impulse
+// early in the collapse, a few per cent by R ~ 0.3 Rmax, where the image model has built up
+// nearly all of it (uwx-rp --wall-distance); so it is the impulse at the collapse.
 #include <mpi.h>
 
 #include <algorithm>

@@ -42,7 +42,7 @@ const std::vector<std::string> kWall = {"domain.hi=[3.24,4.32,3.24]",
 struct Collapse {
   double t_min = 0;                      ///< the volume minimum (parabola vertex)
   std::size_t index = 0, rows = 0;       ///< its row, of
-  std::vector<std::vector<double>> jet;  ///< jet.csv's columns 1..7 at t = 0 and at the minimum
+  std::vector<std::vector<double>> jet;  ///< jet.csv's columns 1..11 at t = 0 and at the minimum
 };
 
 Collapse run(std::vector<std::string> sets, double t_end) {
@@ -58,16 +58,17 @@ Collapse run(std::vector<std::string> sets, double t_end) {
   c.index = smallest_row(rows);
   c.t_min = parabola_vertex(rows, c.index);
   if (cfg.jet)
-    for (int col = 1; col <= 7; ++col) {
+    for (int col = 1; col <= 11; ++col) {
       const auto j = read_csv_columns((dir / "out/jet.csv").string(), 0, col, MPI_COMM_WORLD);
       c.jet.push_back({j.front().second, j[c.index].second});
     }
   return c;
 }
 
-/// The image model's collapse time at the stand-off over the free one's, both with P_ref held
-/// at kFarField (Rayleigh-Plesset from Rmax at rest, the gas of the case).
-double image_model_prolongation() {
+/// The image model with P_ref held at kFarField (Rayleigh-Plesset from Rmax at rest, the gas of
+/// the case): the collapse time at the stand-off over the free one's, and the Kelvin impulse
+/// the image gives the bubble by its minimum.
+std::pair<double, double> image_model() {
   bubble::RpParams p;
   p.r0 = kRmax;
   p.p0 = 5946.2;
@@ -76,7 +77,11 @@ double image_model_prolongation() {
   const double free = bubble::solve_rayleigh_plesset(p).t_min;
   p.boundary = bubble::RpParams::Boundary::rigid_wall;
   p.standoff = kStandoff;
-  return bubble::solve_rayleigh_plesset(p).t_min / free;
+  bubble::RpOptions o;
+  o.history = true;
+  o.max_step = free / 20000.0;
+  const bubble::RpResult r = bubble::solve_rayleigh_plesset(p, o);
+  return {r.t_min / free, bubble::image_kelvin_impulse(p, r.history, r.t_min)};
 }
 
 }  // namespace
@@ -89,17 +94,22 @@ TEST(BubbleJet, TheWallProlongsTheCollapseAsTheImageModel) {
     ASSERT_GT(c->index, 0u);
     ASSERT_LT(c->index + 1, c->rows) << "no minimum before the end of the run";
   }
-  const double k = wall.t_min / free.t_min, model = image_model_prolongation();
+  const auto [model, model_impulse] = image_model();
+  const double k = wall.t_min / free.t_min;
   const double err = k / model - 1.0;
-  // jet.csv columns: pole_lo, pole_hi, v_lo, v_hi, gas_on_axis, segments, centroid.
+  // jet.csv columns: pole_lo, pole_hi, v_lo, v_hi, gas_on_axis, segments, centroid,
+  // v_centroid, radius_equiv, rho_liquid, kelvin (along +y: < 0 towards the wall).
   const double centroid_start = wall.jet[6][0], centroid_min = wall.jet[6][1];
+  const double impulse = -wall.jet[10][1];
   if (testing::comm_rank() == 0)
     std::printf(
         "collapse at gamma = 2 from a wall, dx = 0.18 m: t_min %.5f s (free %.5f s), k = %.4f "
         "against the image model's %.4f with P_ref at %.1f m (%+.2f %%; Rattray unbounded "
-        "1.1025); poles at the start %.3f, %.3f m (%g segment), the centroid %.4f -> %.4f m\n",
+        "1.1025); poles at the start %.3f, %.3f m (%g segment), the centroid %.4f -> %.4f m; "
+        "the Kelvin impulse at the minimum %.2f N s towards the wall (the image model's %.2f; "
+        "the liquid at %.1f kg/m^3)\n",
         wall.t_min, free.t_min, k, model, kFarField, 100 * err, wall.jet[0][0], wall.jet[1][0],
-        wall.jet[5][0], centroid_start, centroid_min);
+        wall.jet[5][0], centroid_start, centroid_min, impulse, model_impulse, wall.jet[9][1]);
   EXPECT_LT(std::abs(err), 0.03);  // physics
   // Regression, near the measured k = 1.0283 (-1.64 % of the model): a change of a few per cent
   // in the wall's effect shows here.
@@ -110,6 +120,11 @@ TEST(BubbleJet, TheWallProlongsTheCollapseAsTheImageModel) {
   EXPECT_NEAR(wall.jet[0][0], kStandoff - kRmax, 0.18);
   EXPECT_NEAR(wall.jet[1][0], kStandoff + kRmax, 0.18);
   EXPECT_LT(centroid_min, centroid_start);
+  // The Kelvin impulse at the minimum points to the wall; at this resolution the bubble hardly
+  // migrates (the centroid moves 0.01 m) and holds about 1 % of the image model's 236 N s: a
+  // regression bound about the measured 1.83 N s (a factor of 2), not the physics.
+  EXPECT_GT(impulse, 0.9);
+  EXPECT_LT(impulse, 3.7);
 }
 
 }  // namespace uwx
