@@ -5,10 +5,11 @@ poles on the axis (the bubble's extent along it) and the centroid over the stand
 volume minimum marked; T_R = 0.915 Rmax sqrt(rho/(P_ref - P(Rmax))) of the bubble_collapse_rp
 state unless --rmax/--pmax/--pref say otherwise.
 
-usage: /usr/bin/python3 tools/plot_jet.py OUT.png LABEL=RUN [LABEL=RUN ...]
+usage: /usr/bin/python3 tools/plot_jet.py OUT.png LABEL=RUN[@Y] [LABEL=RUN[@Y] ...]
            [--rmax 0.564057] [--pmax 5946.2] [--pref 135660]
 A RUN that is a .csv file is a t,R history of uwx-rp --csv (e.g. Keller-Miksis in open water),
-drawn in black.
+drawn in black. @Y: the boundary (wall or free surface) is the plane y = Y (default 0): the
+positions on the axis are drawn as their distance from it over the initial stand-off.
 """
 import argparse
 import math
@@ -33,6 +34,8 @@ def main():
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.5, 3.6), dpi=90)
     for spec in a.runs:
         label, run = spec.split("=", 1)
+        run, _, at = run.partition("@")
+        y_b = float(at) if at else 0.0
         if run.endswith(".csv"):
             h = np.genfromtxt(run, delimiter=",", names=True)
             ax.plot(h["t"] / t_r, h["R"] / h["R"][0], color="k", lw=1.4, ls="--", label=label)
@@ -47,9 +50,9 @@ def main():
         if not os.path.exists(jet):
             continue
         j = np.genfromtxt(jet, delimiter=",", names=True)
-        d = j["centroid"][0]
+        d = abs(j["centroid"][0] - y_b)
         for col, ls in (("pole_lo", "-"), ("pole_hi", "-"), ("centroid", ":")):
-            bx.plot(j["t"] / t_r, j[col] / d, ls=ls, color=line.get_color(), lw=1.0,
+            bx.plot(j["t"] / t_r, abs(j[col] - y_b) / d, ls=ls, color=line.get_color(), lw=1.0,
                     label=label if col == "pole_lo" else None)
     ax.set_xlabel("t / T_R")
     ax.set_ylabel("R / Rmax")
@@ -59,9 +62,9 @@ def main():
     ax.legend(fontsize=7, loc="lower left")
     ax.set_title("equivalent radius (dots: the volume minimum)", fontsize=9)
     bx.set_xlabel("t / T_R")
-    bx.set_ylabel("position on the axis / stand-off d")
+    bx.set_ylabel("distance from the boundary / stand-off d")
     bx.legend(fontsize=7, loc="lower left")
-    bx.set_title("poles (solid) and centroid (dotted); the wall at 0", fontsize=9)
+    bx.set_title("poles (solid) and centroid (dotted); the boundary at 0", fontsize=9)
     fig.tight_layout()
     fig.savefig(a.out)
     print(a.out)
