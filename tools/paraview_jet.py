@@ -6,7 +6,8 @@ Filters > Alphabetical > Reflect (the quarter's symmetry planes), Plane source, 
 Interpolator, Contour.
 
 usage: DISPLAY=:77 pvpython tools/paraview_jet.py OUT/case.xmf OUT.png --times T1,T2,T3,T4
-       [--mirror x_lo,z_lo] [--window=X0,X1,Y0,Y1] [--range LO,HI] [--radius H] [--title TEXT]
+       [--mirror x_lo,z_lo] [--window=X0,X1,Y0,Y1] [--range=LO,HI] [--radius H] [--title TEXT]
+       [--size PX]
 Under Xvfb (`Xvfb :77 -screen 0 1600x1200x24 &`). The axis is where the mirror planes meet
 (x = 0 and z = 0 for --mirror x_lo,z_lo, the jet cases' quarter); the picture is the plane
 z = 0 between X0..X1 and Y0..Y1 (default: 2.2 times the gas's extent about it). --radius: the
@@ -37,6 +38,7 @@ def main():
     ap.add_argument("--radius", type=float, default=None, help="Gaussian kernel radius [m]")
     ap.add_argument("--title", default="", help="text above each panel, before the time")
     ap.add_argument("--resolution", type=int, default=300, help="plane samples per side")
+    ap.add_argument("--size", type=int, default=1000, help="the picture's width and height [px]")
     a = ap.parse_args()
     _DisableFirstRenderCameraReset()  # every panel keeps the camera set below
 
@@ -122,7 +124,7 @@ def main():
         view.CameraViewUp = [0.0, 1.0, 0.0]
         view.CameraParallelScale = 0.52 * max(y1 - y0, x1 - x0)
         Render(view)
-    SaveScreenshot(a.png, layout, ImageResolution=[1400, 1400])
+    SaveScreenshot(a.png, layout, ImageResolution=[a.size, a.size])
     print("wrote %s (t = %s s)" % (a.png, ", ".join("%.6g" % t for t in wanted)))
 
 

@@ -40,7 +40,7 @@ struct JetMetrics {
 };
 
 /// The Kelvin impulse of a sphere of volume V translating at U in a liquid of density rho:
-/// its added mass rho V / 2 times U (Benjamin & Ellis 1966; Blake 1988 eq. 2.4 for a sphere).
+/// its added mass rho V / 2 times U (Benjamin & Ellis 1966; Blake 1988).
 inline double kelvin_impulse_sphere(double rho, double volume, double u) {
   return 0.5 * rho * volume * u;
 }
