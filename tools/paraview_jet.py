@@ -12,7 +12,8 @@ Under Xvfb (`Xvfb :77 -screen 0 1600x1200x24 &`). The axis is where the mirror p
 (x = 0 and z = 0 for --mirror x_lo,z_lo, the jet cases' quarter); the picture is the plane
 z = 0 between X0..X1 and Y0..Y1 (default: 2.2 times the gas's extent about it). --radius: the
 Gaussian kernel's radius [m] (default the SPH support 2 h = 2.6 times the spacing of the finest
-particles, from the `volume` field); --range: the pressure colour range [Pa].
+particles, from the `volume` field); --range: the pressure colour range [Pa]. Debian's pvpython 5.11 under Xvfb
+aborts now and then as it starts (SIGABRT): run it again.
 """
 import argparse
 import os
@@ -101,9 +102,12 @@ def main():
         ColorBy(s, ("POINTS", "pressure"))
         lut.RescaleTransferFunction(lo, hi)
         lut.AutomaticRescaleRangeMode = "Never"
-        s.SetScalarBarVisibility(view, k == 3)
-        if k == 3:
+        s.SetScalarBarVisibility(view, k == 0)
+        if k == 0:  # across the foot of the first panel
             bar = GetScalarBar(lut, view)
+            bar.Orientation = "Horizontal"
+            bar.WindowLocation = "Lower Center"
+            bar.ScalarBarLength = 0.5
             bar.Title = "pressure [Pa]"
             bar.ComponentTitle = ""
             bar.TitleColor = [0.0, 0.0, 0.0]
