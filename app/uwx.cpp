@@ -302,6 +302,22 @@ void record_provenance(const fs::path& dir, const std::string& block, bool resta
   if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
 }
 
+/// How the run ended, appended to its provenance block: the time and the status (finished or
+/// stopped by a signal, with the checkpoint to continue from), the steps, the simulated time
+/// reached, the wall time and the rate, one key per line for a campaign's collection.
+void record_end(const fs::path& dir, const RunSummary& s) {
+  const fs::path path = dir / "provenance.txt";
+  std::ofstream out(path, std::ios::app);
+  const std::time_t end = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  out << fmt::format(
+      "end: {:%Y-%m-%dT%H:%M:%SZ}\nstatus: {}\nsteps: {}\nt_end: {:.9g}\n"
+      "wall_seconds: {:.3f}\nparticle_steps_per_second: {:.4g}\n",
+      fmt::gmtime(end), s.stopped_by_signal ? "stopped by signal" : "finished", s.steps, s.t_end,
+      s.wall_seconds, s.particle_steps_per_second);
+  if (s.stopped_by_signal) out << "checkpoint: " << s.checkpoint << "\n";
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -366,6 +382,7 @@ int main(int argc, char** argv) {
     opt.restart_file = args.restart;
     if (restart) opt.resolved_config_text = resolved;
     const RunSummary s = run_case(cfg, opt, comm);
+    if (rank == 0) record_end(out, s);
     if (s.stopped_by_signal) {
       log_line(comm, fmt::format("uwx: step {}, t = {:.6g} s: stopped by signal; restart with "
                                  "--restart {}",

@@ -49,7 +49,9 @@ endif()
 file(READ "${run}/provenance.txt" provenance)
 foreach(re "^program: uwx\n" "\nversion: ${want_version}\n" "\ncommit: ${want_commit}\n"
         "\ncommand: [^\n]*quickstart\\.yaml --set time\\.end=0\\.002 --quiet -o "
-        "\nranks: 1\n" "\nstart: [0-9-]+T[0-9:]+Z\n$")
+        "\nranks: 1\n" "\nstart: [0-9-]+T[0-9:]+Z\nend: [0-9-]+T[0-9:]+Z\n"
+        "\nstatus: finished\nsteps: [1-9][0-9]*\nt_end: 0\\.002[0-9]*\n"
+        "\nwall_seconds: [0-9.]+\nparticle_steps_per_second: [0-9.e+]+\n$")
   if(NOT provenance MATCHES "${re}")
     fail("provenance.txt does not match \"${re}\":\n${provenance}")
   endif()
