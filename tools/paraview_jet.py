@@ -18,8 +18,9 @@ aborts now and then as it starts (SIGABRT): run it again.
 import argparse
 import os
 
-from paraview.simple import (_DisableFirstRenderCameraReset, AssignViewToLayout, ColorBy, Contour, CreateLayout, CreateView,
-                             GetColorTransferFunction, GetScalarBar, Plane,
+from paraview.simple import (_DisableFirstRenderCameraReset, AssignViewToLayout, ColorBy,
+                             Contour, CreateLayout, CreateView, GetColorTransferFunction,
+                             GetScalarBar, Plane,
                              PointDatasetInterpolator, Reflect, Render, SaveScreenshot, Show,
                              Text, Threshold, Xdmf3ReaderS)
 
@@ -100,7 +101,7 @@ def main():
         view.OrientationAxesVisibility = 0
         s = Show(onto, view)
         ColorBy(s, ("POINTS", "pressure"))
-        lut.RescaleTransferFunction(lo, hi)
+        lut.RescaleTransferFunction(lo, hi)  # after ColorBy, which rescales the table to the data
         lut.AutomaticRescaleRangeMode = "Never"
         s.SetScalarBarVisibility(view, k == 0)
         if k == 0:  # across the foot of the first panel
