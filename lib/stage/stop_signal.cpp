@@ -8,6 +8,7 @@ namespace uwx {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+int g_depth = 0;  // StopSignals alive (one thread sets them up)
 struct sigaction g_old_term, g_old_usr1;
 
 void on_stop_signal(int /*sig*/) {
@@ -17,15 +18,24 @@ void on_stop_signal(int /*sig*/) {
 }  // namespace
 
 StopSignals::StopSignals() {
+  if (g_depth++ > 0) return;
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
   sigaction(SIGTERM, &sa, &g_old_term);
   sigaction(SIGUSR1, &sa, &g_old_usr1);
+  // A launcher may hold them blocked across the exec so that none is lost before this point
+  // (uwx-campaign does): a pending one is delivered now, to the handler.
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGTERM);
+  sigaddset(&stop, SIGUSR1);
+  pthread_sigmask(SIG_UNBLOCK, &stop, nullptr);
 }
 
 StopSignals::~StopSignals() {
+  if (--g_depth > 0) return;
   sigaction(SIGTERM, &g_old_term, nullptr);
   sigaction(SIGUSR1, &g_old_usr1, nullptr);
   g_stop = 0;

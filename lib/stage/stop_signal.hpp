@@ -5,7 +5,9 @@
 namespace uwx {
 
 /// Installs the handlers of SIGTERM and SIGUSR1 for its lifetime; restores the earlier ones and
-/// clears the flag when destroyed.
+/// clears the flag when destroyed. They nest: `uwx` holds one from its start (a signal during the
+/// set-up stops the run after its first step), each run loop its own; only the outermost
+/// installs, restores and clears.
 class StopSignals {
  public:
   StopSignals();
