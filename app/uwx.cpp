@@ -2,16 +2,20 @@
 //   uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check] [--overwrite]
 //       [--quiet]
 //   uwx --help | --version | --keys
+//   uwx campaign ...   (runs uwx-campaign: parameter sweeps, here or on Slurm)
 // Exit codes: 0 done (or stopped by SIGTERM/SIGUSR1 after a checkpoint), 1 run-time failure,
 // 2 bad input (nothing written), 3 bad state (NaN, escaped particle; output up to the last good
 // step stays valid).
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <mpi.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +38,7 @@
 #include "stage/charge_cases.hpp"
 #include "stage/shock_stage.hpp"
 #include "stage/simulation.hpp"
+#include "stage/stop_signal.hpp"
 
 namespace fs = std::filesystem;
 using namespace uwx;
@@ -42,7 +47,8 @@ namespace {
 
 const char* kSynopsis =
     "usage: uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check]\n"
-    "           [--overwrite] [--quiet]";
+    "           [--overwrite] [--quiet]\n"
+    "       uwx campaign CAMPAIGN.yaml ...   (parameter sweeps: uwx-campaign --help)";
 
 struct Args {
   std::string case_file, out_dir, restart;
@@ -149,11 +155,9 @@ void print_check(const CaseConfig& c, MPI_Comm comm) {
   if (c.refinement.enabled) {
     const std::vector<std::uint64_t> levels = adapt::initial_level_counts(c);
     std::string per;
-    total = 0;
-    for (std::size_t l = 0; l < levels.size(); ++l) {
+    for (std::size_t l = 0; l < levels.size(); ++l)
       per += fmt::format("{}{}", l ? "/" : "", levels[l]);
-      total += levels[l];
-    }
+    total = adapt::initial_particle_count(c);
     const RefineInterface& q = c.refinement.at_interface;
     log_line(comm,
              fmt::format("  refinement: levels 0-{} (spacing down to {:g} m), {} regions{}; "
@@ -318,15 +322,35 @@ void record_end(const fs::path& dir, const RunSummary& s) {
   if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
 }
 
+/// `uwx campaign ...` is `uwx-campaign ...`: the executable beside this one takes over.
+int exec_campaign(int argc, char** argv) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const std::string tool =
+      (ec ? fs::path("uwx-campaign") : self.parent_path() / "uwx-campaign").string();
+  std::vector<char*> args{const_cast<char*>(tool.c_str())};
+  for (int k = 2; k < argc; ++k) args.push_back(argv[k]);
+  args.push_back(nullptr);
+  ::execv(tool.c_str(), args.data());
+  fmt::print(stderr, "uwx: error: cannot run {} for `uwx campaign`: {}\n", tool,
+             std::strerror(errno));
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "campaign") return exec_campaign(argc, argv);
   const auto started = std::chrono::system_clock::now();
   MPI_Init(&argc, &argv);
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
+  // From here a SIGTERM or SIGUSR1 is a request to stop: before the output folder is touched the
+  // run ends with nothing written, during the set-up it stops after its first step (with a
+  // checkpoint), as a batch system's warning before its time limit expects.
+  const StopSignals signals;
   int rc = 0;
   try {
     const Args args = parse_args(argc, argv);
@@ -352,6 +376,13 @@ int main(int argc, char** argv) {
     }
     if (args.check) {
       print_check(cfg, comm);
+      MPI_Finalize();
+      return 0;
+    }
+    int stop = stop_requested() ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, comm);
+    if (stop) {
+      log_line(comm, "uwx: stopped by signal before the run started; nothing written");
       MPI_Finalize();
       return 0;
     }

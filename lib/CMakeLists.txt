@@ -6,6 +6,8 @@ target_include_directories(uwx_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(uwx_core PUBLIC uwx_decomp MPI::MPI_CXX Eigen3::Eigen yaml-cpp fmt::fmt
                                       ${HDF5_C_LIBRARIES})
 target_compile_definitions(uwx_core PUBLIC ${HDF5_DEFINITIONS})
+# `uwx-campaign collect` plots with tools/plot_campaign.py (or the installed copy).
+target_compile_definitions(uwx_core PRIVATE UWX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 # core/version.cpp names the version and the git commit of the build: the header is regenerated
 # at every build (not only at configure time), and rewritten only when they change.

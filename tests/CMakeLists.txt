@@ -61,6 +61,7 @@ endforeach()
 file(GLOB UWX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
 list(FILTER UWX_CLI_TESTS EXCLUDE REGEX "/bad_input\\.cmake$")  # one entry per case, below
 list(FILTER UWX_CLI_TESTS EXCLUDE REGEX "/uwx_rp_[^/]*\\.cmake$")  # uwx-rp's, below
+list(FILTER UWX_CLI_TESTS EXCLUDE REGEX "/campaign_[^/]*\\.cmake$")  # uwx-campaign's, below
 foreach(script ${UWX_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
@@ -81,6 +82,17 @@ foreach(case ${UWX_BAD_INPUT_CASES})
   set_tests_properties(cli.bad_input.${case} PROPERTIES LABELS cli ENVIRONMENT "${UWX_MPI_ENV}")
 endforeach()
 
+# Command-line tests of uwx-campaign: tests/cli/campaign_*.cmake.
+file(GLOB UWX_CAMPAIGN_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_*.cmake)
+foreach(script ${UWX_CAMPAIGN_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DUWX=$<TARGET_FILE:uwx> -DUWX_CAMPAIGN=$<TARGET_FILE:uwx-campaign>
+                   -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
+                   -P ${script})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT "${UWX_MPI_ENV}")
+endforeach()
+
 # Command-line tests of uwx-rp: tests/cli/uwx_rp_*.cmake (uwx_rp_common.cmake holds helpers).
 file(GLOB UWX_RP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/uwx_rp_*.cmake)
 list(FILTER UWX_RP_CLI_TESTS EXCLUDE REGEX "/uwx_rp_common\\.cmake$")
@@ -91,6 +103,15 @@ foreach(script ${UWX_RP_CLI_TESTS})
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${name} -P ${script})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+
+# uwx-campaign on a real Slurm (slurm-wlm and munge started on this machine by the test): four
+# explosion runs requeued at a one-minute limit give the bubble.csv of the runs done in one go.
+# Skipped, saying why, where Slurm is not installed or its daemons cannot start.
+add_test(NAME slurm.campaign
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign.sh $<TARGET_FILE:uwx-campaign>
+                 $<TARGET_FILE:uwx> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.campaign PROPERTIES LABELS slurm ENVIRONMENT "${UWX_MPI_ENV}"
+                                               SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 900)
 
 # The output opened with ParaView's own XDMF readers (pvpython under Xvfb): skipped, saying so,
 # where ParaView is not installed (scripts/install-deps --paraview installs it).

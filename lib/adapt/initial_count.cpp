@@ -29,4 +29,14 @@ std::vector<std::uint64_t> initial_level_counts(const CaseConfig& cfg) {
   return counts<2>(cfg);
 }
 
+std::uint64_t initial_particle_count(const CaseConfig& cfg) {
+  std::uint64_t n = 0;
+  if (cfg.refinement.enabled) {
+    for (const std::uint64_t k : initial_level_counts(cfg)) n += k;
+    return n;
+  }
+  for (const FillConfig& f : cfg.fill) n += count_fill_particles(cfg, f);
+  return n;
+}
+
 }  // namespace uwx::adapt

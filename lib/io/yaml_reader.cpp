@@ -52,22 +52,22 @@ bool parse_double(const YAML::Node& n, double& out) {
 
 }  // namespace
 
-YamlReader YamlReader::from_file(const std::string& path) {
+YamlReader YamlReader::from_file(const std::string& path, const std::string& what) {
   YamlReader r;
   r.file_ = path;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw ConfigError(path + ": is a folder, not a case file");
+    throw ConfigError(path + ": is a folder, not a " + what + " file");
   try {
     r.root_ = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open the case file");
+    throw ConfigError(path + ": cannot open the " + what + " file");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
                       ": YAML syntax error: " + e.msg);
   }
   if (!r.root_.IsMap())
-    throw ConfigError(path + ": expected a YAML map of case settings at the top");
+    throw ConfigError(path + ": expected a YAML map of " + what + " settings at the top");
   r.expect_map(r.root_, "");
   return r;
 }

@@ -28,8 +28,9 @@ struct Range {
 
 class YamlReader {
  public:
-  /// Load a file (syntax errors become ConfigErrors with the line).
-  static YamlReader from_file(const std::string& path);
+  /// Load a file (syntax errors become ConfigErrors with the line); `what` names its kind in
+  /// messages ("case", "campaign").
+  static YamlReader from_file(const std::string& path, const std::string& what = "case");
   /// From YAML text (tests); `name` stands for the file in messages.
   static YamlReader from_string(const std::string& text, const std::string& name);
 
@@ -65,6 +66,10 @@ class YamlReader {
                      bool create_if_missing);
   YAML::Node get_sequence(const YAML::Node& map, const std::string& path, const std::string& key);
   bool has(const YAML::Node& map, const std::string& key) const;
+  /// A required child of any kind, marked as read (its caller checks what it holds).
+  YAML::Node get_node(const YAML::Node& map, const std::string& path, const std::string& key) {
+    return child(map, path, key);
+  }
 
   /// Mark a map as read so that finish() checks its keys; (reads mark keys automatically).
   void expect_map(const YAML::Node& node, const std::string& path);
