@@ -178,11 +178,19 @@ int run_campaign(const Args& a) {
   }
   if (a.dry_run && !a.slurm) return 0;
   check_uwx(a.uwx);
+  // Runs whose tasks are in the queue (an earlier --slurm) are theirs: neither submitted again
+  // nor run here.
+  std::string note;
+  const auto queued =
+      a.dry_run ? std::map<std::size_t, std::string>() : queue_states(submitted_jobs(dir), note);
+  for (const auto& [index, state] : queued)
+    std::cout << fmt::format("{} is in the Slurm queue ({}): left to it\n", runs[index].id, state);
   if (a.slurm) {
     std::vector<std::size_t> todo;
     for (const Run& r : runs) {
       const RunStatus s = a.dry_run ? RunStatus::pending : read_run_state(dir / r.id).status;
-      if (s != RunStatus::finished && (s != RunStatus::failed || a.retry_failed))
+      if (s != RunStatus::finished && s != RunStatus::running && !queued.count(r.index) &&
+          (s != RunStatus::failed || a.retry_failed))
         todo.push_back(r.index);
     }
     const std::string uwxc = fs::absolute(this_executable()).string();
@@ -194,13 +202,14 @@ int run_campaign(const Args& a) {
     }
     write_campaign_folder(dir, c, runs, cases);
     if (todo.empty()) {
-      std::cout << "every run is finished (or failed: --retry-failed); nothing submitted\n";
+      std::cout << "every run is finished, running or queued (or failed: --retry-failed); "
+                   "nothing submitted\n";
       return 0;
     }
     const std::string id = submit(dir, sbatch_script(dir, c, todo, uwxc, uwx));
     std::cout << fmt::format(
-        "submitted job array {} ({} tasks, {} each): `uwx-campaign status {}`\n", id, todo.size(),
-        c.slurm.time, dir.string());
+        "submitted job array {} ({} tasks, a time limit of {} each): `uwx-campaign status {}`\n",
+        id, todo.size(), c.slurm.time, dir.string());
     return 0;
   }
   write_campaign_folder(dir, c, runs, cases);
@@ -209,7 +218,10 @@ int run_campaign(const Args& a) {
   opt.parallel = static_cast<int>(a.local);
   opt.uwx = fs::absolute(a.uwx).string();
   opt.retry_failed = a.retry_failed;
-  return run_local(dir, c, runs, opt, std::cout);
+  std::vector<Run> here;
+  for (const Run& r : runs)
+    if (!queued.count(r.index)) here.push_back(r);
+  return run_local(dir, c, here, opt, std::cout);
 }
 
 int status(const fs::path& dir) {

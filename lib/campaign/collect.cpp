@@ -215,6 +215,7 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
     const std::string particles =
         have_cfg ? std::to_string(adapt::initial_particle_count(cfg)) : "";
     row.cells.push_back(particles);
+    row.cells.push_back(have_cfg ? num(cfg.spacing) : "");
     for (const double x :
          {static_cast<double>(s.steps), s.wall_seconds, s.particle_steps_per_second})
       row.cells.push_back(s.status == RunStatus::finished ? num(x) : "");
@@ -232,7 +233,7 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
       "period_vs_willis,t_min,R_min,t_rebound,R_rebound";
   for (const std::string& g : gauge_names)
     csv += fmt::format(",{0}_distance,{0}_peak_pressure,{0}_t_peak,{0}_impulse", g);
-  csv += ",particles,steps,wall_seconds,particle_steps_per_second,segments,version,commit\n";
+  csv += ",particles,spacing,steps,wall_seconds,particle_steps_per_second,segments,version,commit\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& row = rows[k];
     csv += runs[k].id;

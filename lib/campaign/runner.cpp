@@ -141,7 +141,8 @@ int run_local(const fs::path& dir, const CampaignConfig& c, const std::vector<Ru
   install(on_local_stop, {SIGINT, SIGTERM});
   std::deque<std::size_t> queue;
   std::size_t finished = 0, failed = 0;
-  for (const Run& r : runs) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {  // positions in `runs`
+    const Run& r = runs[k];
     const RunState s = read_run_state(dir / r.id);
     if (s.status == RunStatus::finished) {
       ++finished;
@@ -152,7 +153,7 @@ int run_local(const fs::path& dir, const CampaignConfig& c, const std::vector<Ru
       log << fmt::format("{} failed before ({}): left; --retry-failed runs it again\n", r.id,
                          s.last_error);
     } else {
-      queue.push_back(r.index);
+      queue.push_back(k);
     }
   }
   log << fmt::format(
@@ -163,14 +164,15 @@ int run_local(const fs::path& dir, const CampaignConfig& c, const std::vector<Ru
   bool stopping = false;
   while (!running.empty() || (!queue.empty() && !stopping)) {
     while (!stopping && !queue.empty() && static_cast<int>(running.size()) < opt.parallel) {
-      const Run& r = runs[queue.front()];
+      const std::size_t k = queue.front();
+      const Run& r = runs[k];
       queue.pop_front();
       const RunState s = read_run_state(dir / r.id);
       const auto seg = next_segment(c, c.local.launcher, opt.uwx, s, opt.retry_failed);
       if (!seg) continue;
       const pid_t pid = start_segment(dir / r.id, *seg, c.local.launcher == Launcher::direct);
-      running[pid] = r.index;
-      started[r.index] = std::chrono::steady_clock::now();
+      running[pid] = k;
+      started[k] = std::chrono::steady_clock::now();
       log << fmt::format("[{}] {} started ({}) {}: {} running, {} waiting\n", clock_now(), r.id,
                          seg->from == "fresh" ? "afresh" : "from " + seg->from, r.label(),
                          running.size(), queue.size());
@@ -191,12 +193,13 @@ int run_local(const fs::path& dir, const CampaignConfig& c, const std::vector<Ru
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const Run& r = runs[it->second];
+    const std::size_t k = it->second;
+    const Run& r = runs[k];
     running.erase(it);
     end_segment(dir / r.id, status);
     const RunState s = read_run_state(dir / r.id);
     const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started[r.index]).count();
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started[k]).count();
     log << fmt::format("[{}] {} {} ({:.0f} s)\n", clock_now(), r.id, ended_as(s), secs);
     log.flush();
     if (s.status == RunStatus::finished) ++finished;

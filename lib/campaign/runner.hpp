@@ -42,9 +42,9 @@ struct LocalOptions {
   bool retry_failed = false;
 };
 
-/// Run every unfinished run, `parallel` at a time, resuming interrupted ones; SIGINT or SIGTERM
-/// asks the running ones to checkpoint and stop (then returns 130). Returns 0 when every run
-/// finished, 1 if any failed.
+/// Run every unfinished run of `runs` (all or some of the campaign's), `parallel` at a time,
+/// resuming interrupted ones; SIGINT or SIGTERM asks the running ones to checkpoint and stop (then
+/// returns 130). Returns 0 when every run finished, 1 if any failed.
 int run_local(const std::filesystem::path& dir, const CampaignConfig& c,
               const std::vector<Run>& runs, const LocalOptions& opt, std::ostream& log);
 

@@ -130,7 +130,7 @@ std::map<std::size_t, std::string> queue_states(const std::vector<std::string>& 
     if (task.empty() || task.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string state = line.substr(bar1 + 1, bar2 - bar1 - 1);
     const std::string reason = line.substr(bar2 + 1);
-    if (!reason.empty() && reason != "None") state += " (" + reason + ")";
+    if (state == "PENDING" && !reason.empty() && reason != "None") state += " (" + reason + ")";
     states[std::stoul(task)] = state;
   }
   return states;

@@ -1,9 +1,10 @@
 # uwx-campaign on this machine, with a coarse dam break (inputs/quickstart.yaml) for its base:
-# --dry-run lists the runs and writes nothing; a bad campaign file, and a value that makes a bad
-# case, exit 2 naming the line and write nothing; --local 1 interrupted by SIGINT leaves the
-# running run at a checkpoint, and the same command continues it and runs the rest, giving the
-# files of an uninterrupted uwx run byte for byte; status reports them; collect writes the
-# table and refuses runs of two uwx versions unless --mixed-versions.
+# --dry-run lists the runs and writes nothing (and the shipped campaigns expand); a bad campaign
+# file, and a value that makes a bad case, exit 2 naming the line and write nothing; --local 1
+# interrupted by SIGINT leaves the running run at a checkpoint, and the same command continues
+# it and runs the rest, giving the files of an uninterrupted uwx run byte for byte; status
+# reports them; collect writes the table and refuses runs of two uwx versions unless
+# --mixed-versions.
 #   cmake -DUWX=... -DUWX_CAMPAIGN=... -DSRC=... -DWORK=... -P campaign_local.cmake
 cmake_policy(VERSION 3.25)
 if(NOT UWX OR NOT UWX_CAMPAIGN OR NOT SRC OR NOT WORK)
@@ -34,6 +35,16 @@ endif()
 if(EXISTS "${dir}")
   fail("--dry-run wrote ${dir}")
 endif()
+
+# The shipped campaigns expand and check.
+file(GLOB shipped "${SRC}/inputs/campaigns/*.yaml")
+foreach(c ${shipped})
+  execute_process(COMMAND "${UWX_CAMPAIGN}" "${c}" --dry-run -o "${WORK}/shipped"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "particles in all at the start")
+    fail("--dry-run ${c}: exit ${rc}\n${out}${err}")
+  endif()
+endforeach()
 
 # Bad input: exit 2, the line named, nothing written.
 foreach(bad "ranks: 0" "parameters_: 1" "zip: [[time.end, x]]")
