@@ -12,6 +12,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "campaign/campaign_config.hpp"
@@ -146,8 +147,15 @@ std::string thousands(std::uint64_t n) {
 
 int run_campaign(const Args& a) {
   CampaignConfig c = read_campaign(a.campaign_file);
-  if (!a.partition.empty()) c.slurm.partition = a.partition;
-  if (!a.account.empty()) c.slurm.account = a.account;
+  for (const auto& [flag, value, field] :
+       {std::tuple{"--partition", &a.partition, &c.slurm.partition},
+        std::tuple{"--account", &a.account, &c.slurm.account}}) {
+    if (value->empty()) continue;
+    if (!slurm_word(*value))
+      throw ConfigError(std::string(flag) + " " + *value +
+                        ": expected a Slurm name (letters, digits, _ - . and commas)");
+    *field = *value;
+  }
   if (!a.time.empty()) {
     c.slurm.time = a.time;
     c.slurm.time_seconds = slurm_time_seconds(a.time);

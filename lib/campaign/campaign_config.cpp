@@ -111,6 +111,13 @@ std::size_t value_count(const CampaignConfig& c, const std::string& key) {
 
 }  // namespace
 
+bool slurm_word(const std::string& s) {
+  return !s.empty() && s.size() <= 200 &&
+         s.find_first_not_of(
+             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,") ==
+             std::string::npos;
+}
+
 const char* to_string(Launcher l) {
   return l == Launcher::mpirun ? "mpirun" : l == Launcher::srun ? "srun" : "direct";
 }
@@ -251,8 +258,14 @@ CampaignConfig read_campaign(const std::string& path) {
                "expected a time limit as sbatch takes it (MM, HH:MM:SS, D-HH:MM:SS), got \"" +
                    c.slurm.time + "\"");
     }
-    if (r.has(s, "partition")) c.slurm.partition = r.get_string(s, "slurm", "partition");
-    if (r.has(s, "account")) c.slurm.account = r.get_string(s, "slurm", "account");
+    for (const char* key : {"partition", "account"}) {
+      if (!r.has(s, key)) continue;
+      std::string& field = std::string(key) == "partition" ? c.slurm.partition : c.slurm.account;
+      field = r.get_string(s, "slurm", key);
+      if (!slurm_word(field))
+        r.fail(s[key], std::string("slurm.") + key,
+               "expected a Slurm name (letters, digits, _ - . and commas), got \"" + field + "\"");
+    }
     c.slurm.signal_seconds =
         r.get_integer(s, "slurm", "signal_seconds", 1, 65535, c.slurm.signal_seconds);
     c.slurm.max_restarts =

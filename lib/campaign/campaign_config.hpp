@@ -63,6 +63,9 @@ struct CampaignConfig {
 /// Read and check a campaign file: errors are ConfigErrors naming the file, line and key.
 CampaignConfig read_campaign(const std::string& path);
 
+/// Whether `s` may stand as a partition or account name in a job script.
+bool slurm_word(const std::string& s);
+
 /// "HH:MM:SS", "MM", "D-HH:MM:SS" ... (sbatch's forms) in seconds; -1 if not one of them.
 long slurm_time_seconds(const std::string& text);
 

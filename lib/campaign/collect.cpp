@@ -233,7 +233,8 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
       "period_vs_willis,t_min,R_min,t_rebound,R_rebound";
   for (const std::string& g : gauge_names)
     csv += fmt::format(",{0}_distance,{0}_peak_pressure,{0}_t_peak,{0}_impulse", g);
-  csv += ",particles,spacing,steps,wall_seconds,particle_steps_per_second,segments,version,commit\n";
+  csv +=
+      ",particles,spacing,steps,wall_seconds,particle_steps_per_second,segments,version,commit\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& row = rows[k];
     csv += runs[k].id;

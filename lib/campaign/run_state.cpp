@@ -45,8 +45,13 @@ double number(const std::map<std::string, std::string>& b, const std::string& ke
   }
 }
 
-bool alive_here(long pid, const std::string& host) {
-  return pid > 0 && host == host_name() && ::kill(static_cast<pid_t>(pid), 0) == 0;
+/// Whether the invocation `pid` started on `host` still runs: alive here and working in the run's
+/// folder (a process that merely reuses the number, after a reboot, is not it).
+bool alive_here(long pid, const std::string& host, const fs::path& run_dir) {
+  if (pid <= 0 || host != host_name() || ::kill(static_cast<pid_t>(pid), 0) != 0) return false;
+  std::error_code ec;
+  const fs::path cwd = fs::read_symlink("/proc/" + std::to_string(pid) + "/cwd", ec);
+  return !ec && fs::equivalent(cwd, run_dir, ec);
 }
 
 std::string utc_now() {
@@ -157,7 +162,7 @@ RunState read_run_state(const fs::path& run_dir) {
     s.commit = blocks.back().count("commit") ? blocks.back().at("commit") : "";
   }
   if (!started && blocks.empty()) return s;  // pending
-  if (started && !ended && alive_here(pid, host)) {
+  if (started && !ended && alive_here(pid, host, run_dir)) {
     s.status = RunStatus::running;
     return s;
   }

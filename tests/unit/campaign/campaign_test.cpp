@@ -127,6 +127,8 @@ TEST(Campaign, BadCampaignFilesNameTheLineAndKey) {
   EXPECT_TRUE(has(e, "c.yaml:2: base: no case file")) << e;
   e = err(head + "parameters: {time.cfl: [0.1]}\nslurm: {time: \"1:00:00:00\"}\n");
   EXPECT_TRUE(has(e, "c.yaml:4: slurm.time: expected a time limit as sbatch takes it")) << e;
+  e = err(head + "parameters: {time.cfl: [0.1]}\nslurm: {partition: \"a\\n#SBATCH --x\"}\n");
+  EXPECT_TRUE(has(e, "c.yaml:4: slurm.partition: expected a Slurm name")) << e;
   e = err(head + "parameters: {case: [a, b]}\n");
   EXPECT_TRUE(has(e, "parameters.case: the case name is the base case's")) << e;
   e = err(head + "parameters: {time.cfl: [0.1]}\nranks: 2\nlocal: {launcher: direct}\n");
@@ -179,6 +181,10 @@ TEST(Campaign, ARunsStateComesFromItsFolder) {
   RunState s = read_run_state(run);
   EXPECT_EQ(s.status, RunStatus::interrupted);
   EXPECT_EQ(fs::path(s.checkpoint).filename(), "checkpoint_000000010.h5");
+  // A live process of this host that is not the run (its number reused): not running.
+  write(run / "attempts.log",
+        "t start pid=" + std::to_string(::getpid()) + " host=" + host_name() + " from=fresh\n");
+  EXPECT_EQ(read_run_state(run).status, RunStatus::interrupted);
   // Stopped by a signal: the checkpoint it names.
   write(run / "checkpoint_000000020.h5", "");
   write(run / "provenance.txt",
