@@ -419,6 +419,15 @@ void read_output(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   c.output_interval = number_or(r, o, "output", "interval", c.t_end / 10);
   c.diagnostics_interval =
       number_or(r, o, "output", "diagnostics_interval", c.output_interval / 10);
+  // An interval below time.end / 10^7 is a typing mistake (and one below the time's rounding
+  // would never advance the schedule).
+  for (const auto& [key, value] : {std::pair{"interval", c.output_interval},
+                                   std::pair{"diagnostics_interval", c.diagnostics_interval}})
+    if (value < c.t_end * 1e-7)
+      r.fail(o[key], std::string("output.") + key,
+             fmt::format("{:g} s would write more than 10^7 rows or files up to time.end = {:g} s; "
+                         "at least {:g} s",
+                         value, c.t_end, c.t_end * 1e-7));
   c.progress_seconds = number(r, o, "output", "progress_seconds");
   c.dam_front = boolean(r, o, "output", "dam_front");
   c.energy_csv = boolean_or(r, o, "output", "energy", c.stage == StageKind::shock);
@@ -540,11 +549,34 @@ std::string to_string(WallType w) {
   return w == WallType::none ? "none" : w == WallType::no_slip ? "no_slip" : "free_slip";
 }
 
+namespace {
+
+/// The case name makes the output's file names (<case>.xmf, <case>_NNNNNN.h5) inside the output
+/// folder: a path separator, a leading dot or a byte outside the safe set could write elsewhere
+/// or make names ParaView's XML index cannot hold.
+void check_case_name(YamlReader& r, const YAML::Node& root, const std::string& name) {
+  const bool safe = name.size() <= 100 && name[0] != '.' &&
+                    name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-.") == std::string::npos;
+  if (safe) return;
+  std::string shown;  // the bytes as text, the unprintable ones as \xNN
+  for (const unsigned char ch : name)
+    shown += ch >= 0x20 && ch < 0x7f ? std::string(1, static_cast<char>(ch))
+                                     : fmt::format("\\x{:02X}", static_cast<unsigned>(ch));
+  r.fail(root["case"], "case",
+         "the case name makes the output's file names (<case>.xmf, <case>_NNNNNN.h5): letters, "
+         "digits, _ - . only, not starting with a dot, at most 100 characters; got \"" +
+             shown + "\"");
+}
+
+}  // namespace
+
 CaseConfig read_case(YamlReader& r) {
   CaseConfig c;
   c.source = r.file();
   YAML::Node& root = r.root();
   c.name = name(r, root, "", "case");
+  check_case_name(r, root, c.name);
   c.dimension = static_cast<int>(integer(r, root, "", "dimension"));
   // Written to the resolved case only when given, so that a bubble-stage case's
   // config.resolved.yaml does not list it.

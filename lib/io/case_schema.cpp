@@ -28,7 +28,8 @@ const std::vector<KeySpec> kSchema{
      .type = KeyType::name,
      .required = true,
      .help = "Name of the case: the default output folder is `out/<case>` and the field files are "
-             "`<case>.xmf`, `<case>_NNNNNN.h5`."},
+             "`<case>.xmf`, `<case>_NNNNNN.h5`: letters, digits, `_ - .` only, not starting with "
+             "a dot, at most 100 characters."},
     {.key = "dimension",
      .section = "top",
      .type = KeyType::integer,
@@ -905,7 +906,7 @@ const std::vector<KeySpec> kSchema{
      .lo_open = true,
      .default_text = "`time.end` / 10",
      .help = "Simulated time between field files (`<case>_NNNNNN.h5`). The initial state and the "
-             "final state are always written."},
+             "final state are always written. At least `time.end` / 10^7."},
     {.key = "output.diagnostics_interval",
      .section = "output",
      .type = KeyType::number,
@@ -913,7 +914,8 @@ const std::vector<KeySpec> kSchema{
      .lo = 0.0,
      .lo_open = true,
      .default_text = "`output.interval` / 10",
-     .help = "Simulated time between rows of the diagnostics tables (`front.csv`, `bubble.csv`)."},
+     .help = "Simulated time between rows of the diagnostics tables (`front.csv`, `bubble.csv`). "
+             "At least `time.end` / 10^7."},
     {.key = "output.progress_seconds",
      .section = "output",
      .type = KeyType::number,

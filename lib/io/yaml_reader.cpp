@@ -50,6 +50,18 @@ bool parse_double(const YAML::Node& n, double& out) {
   }
 }
 
+/// The one document of a file: a second one (after a `---` line) would be ignored by a reader
+/// of the first, with everything it says.
+YAML::Node single_document(const std::vector<YAML::Node>& docs, const std::string& file,
+                           const std::string& what) {
+  for (std::size_t k = 1; k < docs.size(); ++k)
+    if (!docs[k].IsNull())  // an empty one (a trailing ---) says nothing
+      throw ConfigError(file + ":" + std::to_string(docs[k].Mark().line + 1) +
+                        ": a second YAML document (after a --- line): a " + what +
+                        " file is one document; remove the --- and what follows, or merge them");
+  return docs.empty() ? YAML::Node() : docs.front();
+}
+
 }  // namespace
 
 YamlReader YamlReader::from_file(const std::string& path, const std::string& what) {
@@ -59,7 +71,7 @@ YamlReader YamlReader::from_file(const std::string& path, const std::string& wha
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(path + ": is a folder, not a " + what + " file");
   try {
-    r.root_ = YAML::LoadFile(path);
+    r.root_ = single_document(YAML::LoadAllFromFile(path), path, what);
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot open the " + what + " file");
   } catch (const YAML::ParserException& e) {
@@ -76,7 +88,7 @@ YamlReader YamlReader::from_string(const std::string& text, const std::string& n
   YamlReader r;
   r.file_ = name;
   try {
-    r.root_ = YAML::Load(text);
+    r.root_ = single_document(YAML::LoadAll(text), name, "case");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) +
                       ": YAML syntax error: " + e.msg);

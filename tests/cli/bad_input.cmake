@@ -394,6 +394,21 @@ uwx_bad_input(help CMDLINE --help EXIT 0
 uwx_bad_input(version CMDLINE --version EXIT 0
   EXPECT "uwx 0." " (git ")
 
+# Hostile input (issue 21): nothing a case file says may write outside the output folder or hang
+# the run.
+uwx_bad_input(case_name_escapes EDIT "case: tiny" "case: ../escaped"
+  EXPECT "case.yaml:1: case: the case name makes the output's file names" "got \"../escaped\"")
+uwx_bad_input(case_name_folder ARGS --set case=sub/dir
+  EXPECT "--set case: the case name makes the output's file names" "got \"sub/dir\"")
+uwx_bad_input(case_name_hidden EDIT "case: tiny" "case: .tiny"
+  EXPECT "case.yaml:1: case: the case name" "not starting with a dot")
+uwx_bad_input(output_interval_too_small EDIT "interval: 0.005" "interval: 1.0e-300"
+  EXPECT "case.yaml:21: output.interval: 1e-300 s would write more than 10^7 rows or files up to time.end = 0.01 s; at least 1e-09 s")
+uwx_bad_input(diagnostics_interval_too_small ARGS --set output.diagnostics_interval=1e-20
+  EXPECT "--set output.diagnostics_interval: 1e-20 s would write more than 10^7")
+uwx_bad_input(second_yaml_document EDIT "  interval: 0.005\n" "  interval: 0.005\n---\ncase: other\n"
+  EXPECT "case.yaml:23: a second YAML document (after a --- line): a case file is one document")
+
 # The output folder holds an earlier run: refused without --overwrite, its files untouched.
 uwx_bad_input(checkpoint_every_without_unit EDIT "  interval: 0.005" "  interval: 0.005\ncheckpoint:\n  every: 100"
   EXPECT "case.yaml:23: checkpoint.every: the unit is missing" "\"<n> steps\"")
