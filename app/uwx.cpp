@@ -36,6 +36,7 @@
 #include "io/yaml_reader.hpp"
 #include "stage/bubble_stage.hpp"
 #include "stage/charge_cases.hpp"
+#include "stage/memory_estimate.hpp"
 #include "stage/shock_stage.hpp"
 #include "stage/simulation.hpp"
 #include "stage/stop_signal.hpp"
@@ -47,11 +48,11 @@ namespace {
 
 const char* kSynopsis =
     "usage: uwx CASE.yaml [-o DIR] [--set key.path=value ...] [--restart FILE] [--check]\n"
-    "           [--overwrite] [--quiet]\n"
+    "           [--overwrite] [--quiet] [--max-memory SIZE]\n"
     "       uwx campaign CAMPAIGN.yaml ...   (parameter sweeps: uwx-campaign --help)";
 
 struct Args {
-  std::string case_file, out_dir, restart;
+  std::string case_file, out_dir, restart, max_memory;
   std::vector<std::string> sets;
   bool check = false, overwrite = false, quiet = false;
   std::string print_and_exit;  ///< the text of --help or --version
@@ -83,6 +84,10 @@ Args parse_args(int argc, char** argv) {
                  "and checkpoint.* may change) into its output folder")
       ->type_name("FILE");
   app.add_flag("--check", a.check, "validate the case, print the resolved set-up, write nothing");
+  app.add_option("--max-memory", a.max_memory,
+                 "the memory this machine may give the run (e.g. 8G, 500M; default: what it has "
+                 "available): a case estimated to need more is refused")
+      ->type_name("SIZE");
   app.add_flag("--overwrite", a.overwrite, "replace the output of an earlier run in DIR");
   app.add_flag("--quiet", a.quiet, "no progress lines");
   bool keys = false;
@@ -269,6 +274,40 @@ CheckpointMeta check_restart(const std::string& file, const CaseConfig& cfg, Yam
   return meta;
 }
 
+/// The memory the run will need on this machine against what it may have: a line for --check;
+/// a ConfigError (nothing allocated yet) when it needs more.
+std::string check_memory(const CaseConfig& cfg, const std::string& max_memory, MPI_Comm comm) {
+  int size = 1, node_ranks = 1;
+  MPI_Comm_size(comm, &size);
+  MPI_Comm node;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &node_ranks);
+  MPI_Comm_free(&node);
+  const MemoryEstimate m = estimate_memory(cfg, adapt::initial_particle_count(cfg));
+  const double need = m.on_node(node_ranks, size);
+  double limit = available_memory();
+  std::string source = "available here (MemAvailable)";
+  if (!max_memory.empty()) {
+    limit = parse_memory_size(max_memory);
+    if (limit <= 0)
+      throw ConfigError("--max-memory " + max_memory + ": expected a size such as 8G or 500M");
+    source = "allowed by --max-memory";
+  }
+  const std::string line = fmt::format(
+      "  memory: about {} on this machine ({} particles x {:.1f} KB + {} a rank, {} of {} "
+      "ranks here); {} {}",
+      memory_text(need), m.particles, m.bytes_per_particle / 1024, memory_text(m.bytes_per_rank),
+      node_ranks, size, limit > 0 ? memory_text(limit) : std::string("unknown"), source);
+  if (limit > 0 && need > limit)
+    throw ConfigError(fmt::format(
+        "the case would need about {} of memory on this machine ({} particles at the start, "
+        "~{:.1f} KB each, on {} rank{}), more than the {} {}: coarsen particles.spacing, run on "
+        "more machines, or pass --max-memory SIZE if the estimate is wrong for this case",
+        memory_text(need), m.particles, m.bytes_per_particle / 1024, node_ranks,
+        node_ranks == 1 ? "" : "s", memory_text(limit), source));
+  return line;
+}
+
 /// `arg` as the shell would need it typed (quoted where it holds anything but safe characters).
 std::string shell_quoted(const std::string& arg) {
   const bool safe = !arg.empty() && arg.find_first_not_of(
@@ -374,8 +413,11 @@ int main(int argc, char** argv) {
         log_line(comm, fmt::format("restart from {}: step {}, t = {:.6g} s, {} particles",
                                    args.restart, meta.step, meta.t, meta.global_n));
     }
+    // Before anything is allocated (the particles are made in run_case).
+    const std::string memory = check_memory(cfg, args.max_memory, comm);
     if (args.check) {
       print_check(cfg, comm);
+      log_line(comm, memory);
       MPI_Finalize();
       return 0;
     }

@@ -406,6 +406,16 @@ uwx_bad_input(output_interval_too_small EDIT "interval: 0.005" "interval: 1.0e-3
   EXPECT "case.yaml:21: output.interval: 1e-300 s would write more than 10^7 rows or files up to time.end = 0.01 s; at least 1e-09 s")
 uwx_bad_input(diagnostics_interval_too_small ARGS --set output.diagnostics_interval=1e-20
   EXPECT "--set output.diagnostics_interval: 1e-20 s would write more than 10^7")
+# Memory: estimated from the case and refused before anything is allocated.
+uwx_bad_input(memory_in_check ARGS --check EXIT 0
+  EXPECT "memory: about " "MiB on this machine (100 particles x 0.5 KB + 40 MiB a rank, 1 of 1 ranks here)")
+uwx_bad_input(memory_beyond_machine ARGS --set particles.spacing=3e-5
+  EXPECT "the case would need about " "(277788889 particles at the start, ~0.5 KB each, on 1 rank), more than the "
+         "available here (MemAvailable): coarsen particles.spacing")
+uwx_bad_input(memory_beyond_max_memory ARGS --set particles.spacing=1e-3 --max-memory 100M
+  EXPECT "the case would need about 174 MiB of memory on this machine (250000 particles" "more than the 100 MiB allowed by --max-memory")
+uwx_bad_input(max_memory_not_a_size ARGS --max-memory lots
+  EXPECT "--max-memory lots: expected a size such as 8G or 500M")
 uwx_bad_input(second_yaml_document EDIT "  interval: 0.005\n" "  interval: 0.005\n---\ncase: other\n"
   EXPECT "case.yaml:23: a second YAML document (after a --- line): a case file is one document")
 
