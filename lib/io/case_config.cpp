@@ -556,8 +556,9 @@ namespace {
 /// or make names ParaView's XML index cannot hold.
 void check_case_name(YamlReader& r, const YAML::Node& root, const std::string& name) {
   const bool safe = name.size() <= 100 && name[0] != '.' &&
-                    name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                           "0123456789_-.") == std::string::npos;
+                    name.find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                        "0123456789_-.") == std::string::npos;
   if (safe) return;
   std::string shown;  // the bytes as text, the unprintable ones as \xNN
   for (const unsigned char ch : name)
