@@ -284,7 +284,7 @@ std::string check_memory(const CaseConfig& cfg, const std::string& max_memory, M
   MPI_Comm_size(node, &node_ranks);
   MPI_Comm_free(&node);
   const MemoryEstimate m = estimate_memory(cfg, adapt::initial_particle_count(cfg));
-  const double need = m.on_node(node_ranks, size);
+  double need = m.on_node(node_ranks, size);
   double limit = available_memory();
   std::string source = "available here (MemAvailable)";
   if (!max_memory.empty()) {
@@ -293,12 +293,28 @@ std::string check_memory(const CaseConfig& cfg, const std::string& max_memory, M
       throw ConfigError("--max-memory " + max_memory + ": expected a size such as 8G or 500M");
     source = "allowed by --max-memory";
   }
+  // Every rank decides on the figures of the machine that is shortest of memory, so that all stop
+  // or none does.
+  struct {
+    double ratio;
+    int rank;
+  } mine{limit > 0 ? need / limit : 0.0, 0}, worst{};
+  MPI_Comm_rank(comm, &mine.rank);
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+  double figures[3] = {need, limit, static_cast<double>(node_ranks)};
+  MPI_Bcast(figures, 3, MPI_DOUBLE, worst.rank, comm);
+  const int at_worst = static_cast<int>(figures[2]);
   const std::string line = fmt::format(
       "  memory: about {} on this machine ({} particles x {:.1f} KB + {} a rank, {} of {} "
       "ranks here); {} {}",
       memory_text(need), m.particles, m.bytes_per_particle / 1024, memory_text(m.bytes_per_rank),
       node_ranks, size, limit > 0 ? memory_text(limit) : std::string("unknown"), source);
-  if (limit > 0 && need > limit)
+  if (worst.ratio > 1) {
+    need = figures[0];
+    limit = figures[1];
+    node_ranks = at_worst;
+  }
+  if (worst.ratio > 1)
     throw ConfigError(fmt::format(
         "the case would need about {} of memory on this machine ({} particles at the start, "
         "~{:.1f} KB each, on {} rank{}), more than the {} {}: coarsen particles.spacing, run on "
