@@ -1,7 +1,10 @@
 #include "io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -73,7 +76,15 @@ YamlReader YamlReader::from_file(const std::string& path, const std::string& wha
   try {
     r.root_ = single_document(YAML::LoadAllFromFile(path), path, what);
   } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open the " + what + " file");
+    // The reason, as the system gives it (no such file, permission denied, ...).
+    const int err = [&] {
+      std::FILE* f = std::fopen(path.c_str(), "rb");
+      const int e = f ? 0 : errno;
+      if (f) std::fclose(f);
+      return e;
+    }();
+    throw ConfigError(path + ": cannot open the " + what + " file" +
+                      (err ? std::string(": ") + std::strerror(err) : std::string()));
   } catch (const YAML::ParserException& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
                       ": YAML syntax error: " + e.msg);

@@ -339,7 +339,7 @@ uwx_bad_input(yaml_syntax_error
 uwx_bad_input(not_a_map_at_top YAML "- case: tiny\n- dimension: 2\n"
   EXPECT "case.yaml: expected a YAML map of case settings at the top")
 uwx_bad_input(missing_case_file CMDLINE nope.yaml -o out
-  EXPECT "nope.yaml: cannot open the case file")
+  EXPECT "nope.yaml: cannot open the case file: No such file or directory")
 uwx_bad_input(case_file_is_a_folder CMDLINE . -o out
   EXPECT ".: is a folder, not a case file")
 
