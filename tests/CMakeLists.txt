@@ -107,13 +107,14 @@ endforeach()
 # uwx-campaign on a real Slurm (slurm-wlm and munge started on this machine by the test): four
 # explosion runs requeued at a one-minute limit give the bubble.csv of the runs done in one go.
 # Skipped, saying why, where Slurm is not installed or its daemons cannot start. Its two runs at
-# a time would claim both of CI's cores (PROCESSORS 2) and leave them idle between its steps: it
-# takes one slot, and a loaded machine only means more requeues.
+# a time take both of CI's cores (PROCESSORS 2): an oversubscribed MPI test beside other busy
+# processes ran 12 times slower here (mpi.rank_independence_test.np3: 215 s against 18 s; Open
+# MPI polls while it waits).
 add_test(NAME slurm.campaign
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign.sh $<TARGET_FILE:uwx-campaign>
                  $<TARGET_FILE:uwx> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm.campaign PROPERTIES LABELS slurm ENVIRONMENT "${UWX_MPI_ENV}"
-                                               SKIP_RETURN_CODE 77 TIMEOUT 900)
+                                               SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 900)
 
 # The output opened with ParaView's own XDMF readers (pvpython under Xvfb): skipped, saying so,
 # where ParaView is not installed (scripts/install-deps --paraview installs it).
