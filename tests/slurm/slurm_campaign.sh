@@ -32,7 +32,7 @@ chmod 600 "$work/munge/munge.key"
 export SLURM_CONF=$work/slurm.conf
 cat > "$SLURM_CONF" <<EOF
 ClusterName=uwxtest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -61,7 +61,7 @@ JobCompType=jobcomp/none
 MinJobAge=3600
 InactiveLimit=0
 KillWait=10
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 
