@@ -39,6 +39,18 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+/// Whether `n` is a number written out of a double's range (1e400, 5e-324): it parses as
+/// digits, but strtod gives up on it.
+bool out_of_double_range(const YAML::Node& n) {
+  if (!n.IsScalar() || n.Scalar().empty()) return false;
+  const std::string& s = n.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  (void)std::strtod(s.c_str(), &end);
+  while (*end != '\0' && std::isspace(static_cast<unsigned char>(*end))) ++end;
+  return errno == ERANGE && *end == '\0';
+}
+
 bool parse_double(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) return false;
   const std::string& s = n.Scalar();
@@ -230,7 +242,9 @@ double YamlReader::get_number(const YAML::Node& map, const std::string& path,
   double v = 0;
   if (!parse_double(c, v)) {
     std::string msg = "expected " + describe(r) + ", got " + got(c);
-    if (c.IsScalar() && r.unit && *r.unit)
+    if (out_of_double_range(c))
+      msg += " (beyond what a double holds: from about 2.2e-308 to 1.8e308 in size)";
+    else if (c.IsScalar() && r.unit && *r.unit)
       msg += " (values are plain numbers in SI units, without a unit suffix)";
     fail(c, full, msg);
   }

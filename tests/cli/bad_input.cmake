@@ -406,6 +406,10 @@ uwx_bad_input(output_interval_too_small EDIT "interval: 0.005" "interval: 1.0e-3
   EXPECT "case.yaml:21: output.interval: 1e-300 s would write more than 10^7 rows or files up to time.end = 0.01 s; at least 1e-09 s")
 uwx_bad_input(diagnostics_interval_too_small ARGS --set output.diagnostics_interval=1e-20
   EXPECT "--set output.diagnostics_interval: 1e-20 s would write more than 10^7")
+uwx_bad_input(number_beyond_double EDIT "density: 1000" "density: 1e400"
+  EXPECT "case.yaml:11: materials.water.density: expected a positive number in kg/m^3, got \"1e400\" (beyond what a double holds")
+uwx_bad_input(number_below_double EDIT "density: 1000" "density: 5e-324"
+  EXPECT "got \"5e-324\" (beyond what a double holds: from about 2.2e-308 to 1.8e308 in size)")
 # Memory: estimated from the case and refused before anything is allocated.
 uwx_bad_input(memory_in_check ARGS --check EXIT 0
   EXPECT "memory: about " "MiB on this machine (100 particles x 0.5 KB + 40 MiB a rank, 1 of 1 ranks here)")
