@@ -6,6 +6,5 @@ target_link_libraries(uwx-rp PRIVATE uwx_core CLI11::CLI11)
 add_executable(uwx-campaign uwx_campaign.cpp)
 target_link_libraries(uwx-campaign PRIVATE uwx_core CLI11::CLI11)
 include(GNUInstallDirs)
+# (the top level installs tools/, where `uwx-campaign collect` finds plot_campaign.py)
 install(TARGETS uwx uwx-rp uwx-campaign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_campaign.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/uwx/tools)
