@@ -283,7 +283,8 @@ CampaignConfig read_campaign(const std::string& path) {
              "the signal would come before the job starts (time is " + c.slurm.time + ")");
   }
   if (many_ranks && c.slurm.launcher == Launcher::direct)
-    r.fail(root, "slurm.launcher", "direct starts one rank; ranks is " + std::to_string(c.ranks));
+    r.fail(root["slurm"], "slurm.launcher",
+           "direct starts one rank; ranks is " + std::to_string(c.ranks));
   r.finish();
   return c;
 }

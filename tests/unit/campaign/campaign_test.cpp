@@ -133,6 +133,8 @@ TEST(Campaign, BadCampaignFilesNameTheLineAndKey) {
   EXPECT_TRUE(has(e, "parameters.case: the case name is the base case's")) << e;
   e = err(head + "parameters: {time.cfl: [0.1]}\nranks: 2\nlocal: {launcher: direct}\n");
   EXPECT_TRUE(has(e, "local.launcher: direct starts one rank")) << e;
+  e = err(head + "parameters: {time.cfl: [0.1]}\nranks: 2\nslurm: {launcher: direct}\n");
+  EXPECT_TRUE(has(e, "c.yaml:5: slurm.launcher: direct starts one rank")) << e;
 }
 
 TEST(Campaign, SlurmTimeLimitsReadAsSbatchReadsThem) {
