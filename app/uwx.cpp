@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "adapt/initial_count.hpp"
+#include "campaign/process.hpp"
 #include "cli.hpp"
 #include "core/version.hpp"
 #include "io/case_config.hpp"
@@ -379,10 +380,9 @@ void record_end(const fs::path& dir, const RunSummary& s) {
 
 /// `uwx campaign ...` is `uwx-campaign ...`: the executable beside this one takes over.
 int exec_campaign(int argc, char** argv) {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path self = campaign::this_executable();
   const std::string tool =
-      (ec ? fs::path("uwx-campaign") : self.parent_path() / "uwx-campaign").string();
+      (self.empty() ? fs::path("uwx-campaign") : self.parent_path() / "uwx-campaign").string();
   std::vector<char*> args{const_cast<char*>(tool.c_str())};
   for (int k = 2; k < argc; ++k) args.push_back(argv[k]);
   args.push_back(nullptr);

@@ -49,12 +49,6 @@ struct Args {
   std::string print_and_exit;
 };
 
-fs::path this_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : p;
-}
-
 /// The uwx beside this executable (the build's app/ folder, or the installed bin/).
 std::string default_uwx() {
   const fs::path self = this_executable();

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <set>
 
+#include "io/case_words.hpp"
 #include "io/config_error.hpp"
 #include "io/format_double.hpp"
 #include "io/yaml_reader.hpp"
@@ -34,12 +35,6 @@ std::string flow_text(const YAML::Node& n) {
   e.SetMapFormat(YAML::Flow);
   e << n;
   return e.c_str();
-}
-
-bool safe_name(const std::string& s) {
-  return !s.empty() && s[0] != '.' && s.size() <= 100 &&
-         s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
-             std::string::npos;
 }
 
 /// The values of one parameter: a list, a range {from, to, count} or {from, to, step}, or one
@@ -165,7 +160,7 @@ CampaignConfig read_campaign(const std::string& path) {
     c.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   c.name = r.get_string(root, "", "campaign");
-  if (!safe_name(c.name))
+  if (!safe_file_name(c.name))
     r.fail(root["campaign"], "campaign",
            "a campaign name is its folder's: letters, digits, _ - . only, not starting with a dot");
   const std::string base = r.get_string(root, "", "base");

@@ -18,6 +18,7 @@
 #include "campaign/run_state.hpp"
 #include "io/case_config.hpp"
 #include "io/config_error.hpp"
+#include "io/csv.hpp"
 #include "io/format_double.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -53,17 +54,10 @@ std::string num(double x) {
   return std::isfinite(x) ? format_double(x) : std::string();
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
 std::string plot_script_path(const std::string& given) {
   if (!given.empty()) return given;
   std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path self = this_executable();
   for (const fs::path& p :
        {fs::path(UWX_TOOLS_DIR) / "plot_campaign.py",
         self.parent_path().parent_path() / "share" / "uwx" / "tools" / "plot_campaign.py"})
@@ -138,9 +132,10 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
   }
 
   struct Row {
-    std::vector<std::string> cells;              // the fixed columns
+    std::vector<std::string> head;               // the columns before the gauges
     std::map<std::string, GaugeFigures> gauges;  // by name
     std::map<std::string, double> distance;      // gauge's distance from the charge [m]
+    std::vector<std::string> tail;               // the columns after them
   };
   std::vector<Row> rows;
   std::vector<std::string> gauge_names;
@@ -149,8 +144,8 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
     const fs::path rd = dir / r.id;
     const RunState s = read_run_state(rd);
     Row row;
-    for (const auto& [key, value] : r.values) row.cells.push_back(value);
-    row.cells.push_back(to_string(s.status));
+    for (const auto& [key, value] : r.values) row.head.push_back(value);
+    row.head.push_back(to_string(s.status));
     double mass = kNaN, depth = kNaN, t_star = kNaN, p0 = kNaN, r0 = kNaN, rmax = kNaN,
            willis = kNaN, to_max = kNaN;
     std::string choice;
@@ -190,11 +185,11 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
       e = first_minimum_and_rebound(bubble.at("t"), rr, 0.02 * rr.front());
     }
     const double period = to_max + e.t_min;
-    for (const double x : {mass, depth, t_star, p0, r0, rmax}) row.cells.push_back(num(x));
-    row.cells.push_back(choice);
+    for (const double x : {mass, depth, t_star, p0, r0, rmax}) row.head.push_back(num(x));
+    row.head.push_back(choice);
     for (const double x :
          {period, willis, period / willis - 1, e.t_min, e.r_min, e.t_rebound, e.r_rebound})
-      row.cells.push_back(num(x));
+      row.head.push_back(num(x));
     std::vector<std::string> names;
     const auto gauges = read_table(rd / "gauges.csv", &names);
     for (std::size_t k = 1; k < names.size() && gauges.count("t"); ++k) {
@@ -214,14 +209,14 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
     }
     const std::string particles =
         have_cfg ? std::to_string(adapt::initial_particle_count(cfg)) : "";
-    row.cells.push_back(particles);
-    row.cells.push_back(have_cfg ? num(cfg.spacing) : "");
+    row.tail.push_back(particles);
+    row.tail.push_back(have_cfg ? num(cfg.spacing) : "");
     for (const double x :
          {static_cast<double>(s.steps), s.wall_seconds, s.particle_steps_per_second})
-      row.cells.push_back(s.status == RunStatus::finished ? num(x) : "");
-    row.cells.push_back(std::to_string(s.invocations));
-    row.cells.push_back(s.version);
-    row.cells.push_back(s.commit);
+      row.tail.push_back(s.status == RunStatus::finished ? num(x) : "");
+    row.tail.push_back(std::to_string(s.invocations));
+    row.tail.push_back(s.version);
+    row.tail.push_back(s.commit);
     if (s.status == RunStatus::finished) ++finished;
     rows.push_back(std::move(row));
   }
@@ -238,9 +233,7 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& row = rows[k];
     csv += runs[k].id;
-    // The fixed cells up to R_rebound, the gauges, then the rest.
-    const std::size_t head = c.parameters.size() + 1 + 6 + 1 + 7;
-    for (std::size_t j = 0; j < head; ++j) csv.append(",").append(csv_field(row.cells[j]));
+    for (const std::string& cell : row.head) csv.append(",").append(csv_field(cell));
     for (const std::string& g : gauge_names) {
       const auto it = row.gauges.find(g);
       if (it == row.gauges.end()) {
@@ -250,8 +243,7 @@ int collect(const fs::path& dir, const CollectOptions& opt, std::ostream& log) {
       csv += "," + num(row.distance.at(g)) + "," + num(it->second.peak) + "," +
              num(it->second.t_peak) + "," + num(it->second.impulse);
     }
-    for (std::size_t j = head; j < row.cells.size(); ++j)
-      csv.append(",").append(csv_field(row.cells[j]));
+    for (const std::string& cell : row.tail) csv.append(",").append(csv_field(cell));
     csv += "\n";
   }
   const fs::path table = dir / "campaign.csv";

@@ -9,6 +9,7 @@
 
 #include "adapt/initial_count.hpp"
 #include "io/config_error.hpp"
+#include "io/csv.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace fs = std::filesystem;
@@ -30,13 +31,6 @@ void write_file(const fs::path& p, const std::string& text) {
     if (!out.flush()) throw std::runtime_error(tmp.string() + ": cannot write");
   }
   fs::rename(tmp, p);
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
 }
 
 /// The axes of the combination: each a list of parameter indices that vary together.

@@ -16,6 +16,12 @@ int exit_code_of(int wait_status) {
   return -1;
 }
 
+std::filesystem::path this_executable() {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : p;
+}
+
 bool on_path(const std::string& program) {
   namespace fs = std::filesystem;
   if (program.find('/') != std::string::npos) return ::access(program.c_str(), X_OK) == 0;

@@ -1,6 +1,7 @@
 #pragma once
 // Child processes of the campaign tool: a command run to its end with its output captured
 // (sbatch, squeue, scontrol), and the wait status read as an exit code.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ CommandResult run_command(const std::vector<std::string>& argv);
 
 /// waitpid's status as a shell's $?: the exit code, or 128 + the signal that ended it.
 int exit_code_of(int wait_status);
+
+/// The running executable (/proc/self/exe); empty where it cannot be read.
+std::filesystem::path this_executable();
 
 /// Whether `program` is an executable on PATH (or a path to one).
 bool on_path(const std::string& program);

@@ -555,11 +555,7 @@ namespace {
 /// folder: a path separator, a leading dot or a byte outside the safe set could write elsewhere
 /// or make names ParaView's XML index cannot hold.
 void check_case_name(YamlReader& r, const YAML::Node& root, const std::string& name) {
-  const bool safe = name.size() <= 100 && name[0] != '.' &&
-                    name.find_first_not_of(
-                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                        "0123456789_-.") == std::string::npos;
-  if (safe) return;
+  if (safe_file_name(name)) return;
   std::string shown;  // the bytes as text, the unprintable ones as \xNN
   for (const unsigned char ch : name)
     shown += ch >= 0x20 && ch < 0x7f ? std::string(1, static_cast<char>(ch))

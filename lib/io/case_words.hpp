@@ -7,6 +7,14 @@
 
 namespace uwx {
 
+/// Whether `s` may name a file in an output folder (a case, a campaign): letters, digits, `_ - .`,
+/// not starting with a dot (no path, no hidden file), 1 to 100 characters.
+inline bool safe_file_name(const std::string& s) {
+  return !s.empty() && s.size() <= 100 && s[0] != '.' &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+             std::string::npos;
+}
+
 /// The name of axis d: "x", "y", "z".
 inline const char* axis_name(int d) {
   return d == 0 ? "x" : d == 1 ? "y" : "z";

@@ -12,6 +12,15 @@
 
 namespace uwx {
 
+/// A text field of a CSV line: as it is, or in double quotes (quotes doubled) when it holds a
+/// comma, a quote or a line break (RFC 4180).
+inline std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
 class CsvWriter {
  public:
   /// Collective over `comm`: rank 0 creates (truncates) `path` and writes the header line; other
