@@ -72,12 +72,23 @@ void read_particles(YamlReader& r, YAML::Node& root, CaseConfig& c) {
              "applies to the shock stage's variable smoothing length only (stage: shock)");
     c.h_floor = number(r, p, "particles", "h_floor");
   }
-  // Guard against a spacing that would make an absurd particle count (likely a unit slip).
+  // Guard against a domain over spacing that would make an absurd lattice (likely a unit slip in
+  // either): the neighbour grid and the fills count their sites in it.
   double cells = 1;
-  for (int d = 0; d < c.dimension; ++d) cells *= (c.hi[d] - c.lo[d]) / c.spacing;
-  if (cells > 2e9)
-    r.fail(static_cast<const YAML::Node&>(p)["spacing"], "particles.spacing",
-           "gives more than 2e9 lattice sites in the domain (check the units: metres)");
+  std::string extent;
+  for (int d = 0; d < c.dimension; ++d) {
+    cells *= (c.hi[d] - c.lo[d]) / c.spacing;
+    extent.append(d ? " x " : "").append(fmt_g(c.hi[d] - c.lo[d]));
+  }
+  if (cells > 2e9) {
+    const YAML::Node& cp = p;
+    const YAML::Node& croot = root;
+    r.fail(croot["domain"]["hi"], "domain",
+           "the domain (" + extent + " m) holds " + fmt_g(cells) +
+               " lattice sites at particles.spacing = " + fmt_g(c.spacing) + " m (line " +
+               std::to_string(cp["spacing"].Mark().line + 1) +
+               "), more than 2e9: check both for a unit slip (metres)");
+  }
 }
 
 /// materials.<liquid>.cavitation_pressure: a number in Pa (absolute), or off. Bubble stage only;
@@ -125,6 +136,13 @@ void read_materials(YamlReader& r, YAML::Node& root, CaseConfig& c) {
   if (mats.size() == 0) r.fail(mats, "materials", "expected at least one material");
   for (auto it = mats.begin(); it != mats.end(); ++it) {
     const std::string name = it->first.Scalar();
+    // The name is one part of its keys' paths (materials.<name>.density): one word.
+    if (!it->first.IsScalar() || name.empty() || name.find_first_of(".[]") != std::string::npos)
+      r.fail(it->first, "materials",
+             "a material's name is one part of its keys' paths (materials.<name>.density): not "
+             "empty, without . [ ]; got " +
+                 (it->first.IsScalar() ? "\"" + shown_bytes(name) + "\""
+                                       : std::string("a list or map")));
     const std::string path = "materials." + name;
     YAML::Node m = r.get_map(mats, "materials", name);
     MaterialConfig mc;
@@ -556,14 +574,10 @@ namespace {
 /// or make names ParaView's XML index cannot hold.
 void check_case_name(YamlReader& r, const YAML::Node& root, const std::string& name) {
   if (safe_file_name(name)) return;
-  std::string shown;  // the bytes as text, the unprintable ones as \xNN
-  for (const unsigned char ch : name)
-    shown += ch >= 0x20 && ch < 0x7f ? std::string(1, static_cast<char>(ch))
-                                     : fmt::format("\\x{:02X}", static_cast<unsigned>(ch));
   r.fail(root["case"], "case",
          "the case name makes the output's file names (<case>.xmf, <case>_NNNNNN.h5): letters, "
          "digits, _ - . only, not starting with a dot, at most 100 characters; got \"" +
-             shown + "\"");
+             shown_bytes(name) + "\"");
 }
 
 }  // namespace

@@ -1,11 +1,15 @@
 #include "io/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -24,7 +28,7 @@ std::string got(const YAML::Node& n) {
   if (n.IsNull()) return "nothing (null)";
   if (n.IsMap()) return n.size() == 0 ? "an empty map" : "a map";
   if (n.IsSequence()) return n.size() == 0 ? "an empty list" : "a list";
-  return "\"" + n.Scalar() + "\"";
+  return "\"" + shown_bytes(n.Scalar()) + "\"";
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -77,47 +81,175 @@ YAML::Node single_document(const std::vector<YAML::Node>& docs, const std::strin
   return docs.empty() ? YAML::Node() : docs.front();
 }
 
+/// A settings file is a few kilobytes; one far larger is not one (a field file, a log).
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+/// yaml-cpp parses nested [ and { by recursion: a few hundred thousand of them overflow the
+/// stack. No settings file nests more than a handful of levels.
+constexpr int kMaxFlowDepth = 64;
+
+/// The line (0-based) where [ / { nesting outside quotes and comments first passes the limit,
+/// or -1.
+int too_deep_at(const std::string& text) {
+  int depth = 0, line = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
+    if (ch == '\n') {
+      ++line;
+      comment = false;
+      if (quote == '\'') quote = 0;  // a plain scalar's apostrophe is not a quote
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (ch == quote)
+        quote = 0;
+      else if (ch == '\\' && quote == '"')
+        ++k;
+      continue;
+    }
+    if (ch == '#' && (k == 0 || std::isspace(static_cast<unsigned char>(text[k - 1])))) {
+      comment = true;
+    } else if (ch == '"' ||
+               (ch == '\'' && (k == 0 || !std::isalnum(static_cast<unsigned char>(text[k - 1]))))) {
+      quote = ch;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxFlowDepth) return line;
+    } else if ((ch == ']' || ch == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return -1;
+}
+
+/// The key path a line of block YAML sets (`particles.spacing` for "\tspacing: 0.05" below
+/// "particles:"), from the keys of the lines above it that are indented less; "" if the line
+/// holds no key.
+std::string key_path_at(const std::string& text, int line) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  if (line < 0 || line >= static_cast<int>(lines.size())) return "";
+  const auto key_of = [](const std::string& l, std::size_t& indent) {
+    indent = l.find_first_not_of(" \t");
+    if (indent == std::string::npos || l[indent] == '#' || l[indent] == '-') return std::string();
+    const std::size_t colon = l.find(':', indent);
+    if (colon == std::string::npos) return std::string();
+    std::string k = l.substr(indent, colon - indent);
+    while (!k.empty() && std::isspace(static_cast<unsigned char>(k.back()))) k.pop_back();
+    return k;
+  };
+  std::size_t indent = 0;
+  std::string path = key_of(lines[line], indent);
+  if (path.empty()) return "";
+  for (int k = line - 1; k >= 0 && indent > 0; --k) {
+    std::size_t ind = 0;
+    const std::string key = key_of(lines[k], ind);
+    if (key.empty() || ind >= indent) continue;
+    path = key + "." + path;
+    indent = ind;
+  }
+  return path;
+}
+
+/// Where the last document yaml-cpp parsed started (its events only, no nodes).
+class DocumentStart : public YAML::EventHandler {
+ public:
+  YAML::Mark mark;
+  void OnDocumentStart(const YAML::Mark& m) override { mark = m; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// YAML::LoadAll, with a ',' outside [ ] and { } a syntax error: there yaml-cpp 0.7 makes an empty
+/// document without consuming the ',' and LoadAll loops for ever, its memory growing (found by
+/// tests/fuzz). The documents' starts are parsed first: the same one twice is that loop.
+std::vector<YAML::Node> load_all(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStart doc;
+  int last = -1;
+  while (parser.HandleNextDocument(doc)) {
+    if (doc.mark.pos == last)
+      throw YAML::ParserException(doc.mark, std::string("unexpected '") +
+                                                text[static_cast<std::size_t>(last)] +
+                                                "' (a ',' belongs inside [ ] or { })");
+    last = doc.mark.pos;
+  }
+  return YAML::LoadAll(text);
+}
+
+/// Parse a settings file's text: its one document, with syntax errors at their line.
+YAML::Node parse_settings(const std::string& text, const std::string& file,
+                          const std::string& what) {
+  if (const int deep = too_deep_at(text); deep >= 0)
+    throw ConfigError(file + ":" + std::to_string(deep + 1) + ": lists and maps nested more than " +
+                      std::to_string(kMaxFlowDepth) + " deep: not a " + what + " file");
+  try {
+    return single_document(load_all(text), file, what);
+  } catch (const YAML::ParserException& e) {
+    std::string where = file + ":" + std::to_string(e.mark.line + 1) + ": ";
+    std::string hint;
+    // Tabs are not indentation in YAML; yaml-cpp's message then does not say so.
+    std::istringstream in(text);
+    std::string l;
+    for (int k = 0; k <= e.mark.line; ++k)
+      if (!std::getline(in, l)) l.clear();
+    const std::size_t lead = l.find_first_not_of(" \t");
+    if (l.find('\t') < lead) {
+      if (const std::string key = key_path_at(text, e.mark.line); !key.empty()) where += key + ": ";
+      hint = " (the line is indented with a tab: YAML indents with spaces only)";
+    }
+    throw ConfigError(where + "YAML syntax error: " + shown_bytes(e.msg) + hint);
+  }
+}
+
 }  // namespace
 
 YamlReader YamlReader::from_file(const std::string& path, const std::string& what) {
-  YamlReader r;
-  r.file_ = path;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(path + ": is a folder, not a " + what + " file");
-  try {
-    r.root_ = single_document(YAML::LoadAllFromFile(path), path, what);
-  } catch (const YAML::BadFile&) {
-    // The reason, as the system gives it (no such file, permission denied, ...).
-    const int err = [&] {
-      std::FILE* f = std::fopen(path.c_str(), "rb");
-      const int e = f ? 0 : errno;
-      if (f) std::fclose(f);
-      return e;
-    }();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;  // the system's reason (no such file, permission denied, ...)
     throw ConfigError(path + ": cannot open the " + what + " file" +
                       (err ? std::string(": ") + std::strerror(err) : std::string()));
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) +
-                      ": YAML syntax error: " + e.msg);
   }
-  if (!r.root_.IsMap())
-    throw ConfigError(path + ": expected a YAML map of " + what + " settings at the top");
-  r.expect_map(r.root_, "");
-  return r;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxFileBytes)
+    throw ConfigError(path + ": " + std::to_string(bytes) + " bytes is not a " + what +
+                      " file (at most " + std::to_string(kMaxFileBytes >> 20) + " MiB)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_text(text.str(), path, what);
 }
 
 YamlReader YamlReader::from_string(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxFileBytes)
+    throw ConfigError(name + ": " + std::to_string(text.size()) +
+                      " bytes is not a case file (at most " + std::to_string(kMaxFileBytes >> 20) +
+                      " MiB)");
+  return from_text(text, name, "case");
+}
+
+YamlReader YamlReader::from_text(const std::string& text, const std::string& name,
+                                 const std::string& what) {
   YamlReader r;
   r.file_ = name;
-  try {
-    r.root_ = single_document(YAML::LoadAll(text), name, "case");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) +
-                      ": YAML syntax error: " + e.msg);
-  }
+  r.root_ = parse_settings(text, name, what);
   if (!r.root_.IsMap())
-    throw ConfigError(name + ": expected a YAML map of case settings at the top");
+    throw ConfigError(name + ": expected a YAML map of " + what + " settings at the top");
   r.expect_map(r.root_, "");
   return r;
 }
@@ -200,10 +332,19 @@ void YamlReader::set_override(const std::string& assignment) {
 std::string YamlReader::location(const YAML::Node& node, const std::string& path) const {
   for (const auto& o : overrides_)
     if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0)
-      return "--set " + path;
+      return "--set " + shown_bytes(path);
   const auto mark = node.Mark();
-  if (mark.is_null()) return file_ + ": " + path;
-  return file_ + ":" + std::to_string(mark.line + 1) + ": " + path;
+  if (mark.is_null()) return file_ + ": " + shown_bytes(path);
+  return file_ + ":" + std::to_string(mark.line + 1) + ": " + shown_bytes(path);
+}
+
+YAML::Node YamlReader::mark_node(const YAML::Node& map, const std::string& key,
+                                 const YAML::Node& value) const {
+  // The key's line: an empty value (`spacing:` at a line end) is marked at the token after it,
+  // often on the next line, and an alias (`density: *a`) at its anchor.
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
+  return value;
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path,
@@ -244,11 +385,14 @@ double YamlReader::get_number(const YAML::Node& map, const std::string& path,
     std::string msg = "expected " + describe(r) + ", got " + got(c);
     if (out_of_double_range(c))
       msg += " (beyond what a double holds: from about 2.2e-308 to 1.8e308 in size)";
+    else if (c.IsScalar() && shown_bytes(c.Scalar()) != c.Scalar())
+      msg += " (it holds bytes that are not printable text)";
     else if (c.IsScalar() && r.unit && *r.unit)
       msg += " (values are plain numbers in SI units, without a unit suffix)";
-    fail(c, full, msg);
+    fail(mark_node(map, key, c), full, msg);
   }
-  if (!r.ok(v)) fail(c, full, "expected " + describe(r) + ", got " + c.Scalar());
+  if (!r.ok(v))
+    fail(mark_node(map, key, c), full, "expected " + describe(r) + ", got " + c.Scalar());
   return v;
 }
 
@@ -269,8 +413,9 @@ long YamlReader::get_integer(const YAML::Node& map, const std::string& path, con
   double v = 0;
   const std::string what = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!parse_double(c, v) || v != std::floor(v))
-    fail(c, full, "expected " + what + ", got " + got(c));
-  if (v < lo || v > hi) fail(c, full, "expected " + what + ", got " + c.Scalar());
+    fail(mark_node(map, key, c), full, "expected " + what + ", got " + got(c));
+  if (v < lo || v > hi)
+    fail(mark_node(map, key, c), full, "expected " + what + ", got " + c.Scalar());
   return static_cast<long>(v);
 }
 
@@ -295,14 +440,14 @@ bool YamlReader::get_bool(YAML::Node& map, const std::string& path, const std::s
   const std::string s = c.IsScalar() ? c.Scalar() : "";
   if (s == "true" || s == "yes" || s == "on") return true;
   if (s == "false" || s == "no" || s == "off") return false;
-  fail(c, join(path, key), "expected true or false, got " + got(c));
+  fail(mark_node(map, key, c), join(path, key), "expected true or false, got " + got(c));
 }
 
 std::string YamlReader::get_string(const YAML::Node& map, const std::string& path,
                                    const std::string& key) {
   const YAML::Node c = child(map, path, key);
   if (!c.IsScalar() || c.Scalar().empty())
-    fail(c, join(path, key), "expected a name, got " + got(c));
+    fail(mark_node(map, key, c), join(path, key), "expected a name, got " + got(c));
   return c.Scalar();
 }
 
@@ -314,7 +459,7 @@ std::string YamlReader::get_choice(const YAML::Node& map, const std::string& pat
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
     std::string list;
     for (const auto& ch : choices) list += (list.empty() ? "" : ", ") + ch;
-    fail(c, join(path, key), "expected one of " + list + ", got " + got(c));
+    fail(mark_node(map, key, c), join(path, key), "expected one of " + list + ", got " + got(c));
   }
   return s;
 }
@@ -336,7 +481,7 @@ std::array<double, 3> YamlReader::get_vector(const YAML::Node& map, const std::s
   const std::string full = join(path, key);
   const std::string what = "a list of " + std::to_string(n) + " numbers (one per dimension)";
   if (!c.IsSequence() || static_cast<int>(c.size()) != n)
-    fail(c, full,
+    fail(mark_node(map, key, c), full,
          "expected " + what + ", got " +
              (c.IsSequence() ? "a list of " + std::to_string(c.size()) : got(c)));
   std::array<double, 3> out{0, 0, 0};
@@ -368,7 +513,8 @@ std::array<double, 3> YamlReader::get_vector(YAML::Node& map, const std::string&
 YAML::Node YamlReader::get_map(const YAML::Node& map, const std::string& path,
                                const std::string& key) {
   YAML::Node c = child(map, path, key);
-  if (!c.IsMap()) fail(c, join(path, key), "expected a map of settings, got " + got(c));
+  if (!c.IsMap())
+    fail(mark_node(map, key, c), join(path, key), "expected a map of settings, got " + got(c));
   expect_map(c, join(path, key));
   return c;
 }
@@ -389,7 +535,7 @@ YAML::Node YamlReader::get_sequence(const YAML::Node& map, const std::string& pa
                                     const std::string& key) {
   YAML::Node c = child(map, path, key);
   if (!c.IsSequence() || c.size() == 0)
-    fail(c, join(path, key), "expected a non-empty list, got " + got(c));
+    fail(mark_node(map, key, c), join(path, key), "expected a non-empty list, got " + got(c));
   return c;
 }
 

@@ -86,7 +86,12 @@ class YamlReader {
   }
 
  private:
+  static YamlReader from_text(const std::string& text, const std::string& name,
+                              const std::string& what);
   std::string location(const YAML::Node& node, const std::string& path) const;
+  /// The node whose line an error about map[key] = value gives: its key's.
+  YAML::Node mark_node(const YAML::Node& map, const std::string& key,
+                       const YAML::Node& value) const;
   const YAML::Node child(const YAML::Node& map, const std::string& path, const std::string& key);
   void consumed(const std::string& path) { read_.insert(path); }
 

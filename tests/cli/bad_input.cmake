@@ -42,14 +42,17 @@ output:
 ]=])
 
 set(UWX_BAD_INPUT_CASES "")
+string(ASCII 255 UWX_BYTE_FF)  # bytes that are not UTF-8, for the cases that need them
+string(ASCII 192 UWX_BYTE_C0)
 set(UWX_BAD_INPUT_FAILED "")
 
-# uwx_bad_input(NAME [EDIT from to]... [YAML text] [ARGS a...] [CMDLINE a...] [PRE_RUN]
+# uwx_bad_input(NAME [EDIT from to]... [YAML text] [GROW size] [ARGS a...] [CMDLINE a...] [PRE_RUN]
 #               [EXIT code] [EXPECT substring]...)
 #   EDIT     replace `from` by `to` in the base case (each must occur exactly once)
 #   YAML     case.yaml holds this text instead of the base case
 #   ARGS     extra arguments after `case.yaml -o out`
 #   CMDLINE  the whole argument list instead of `case.yaml -o out ARGS`
+#   GROW     extend case.yaml to this size with zero bytes (`truncate -s`, e.g. 100M)
 #   PRE_RUN  first run the base case into out/ (an earlier run that must stay untouched)
 #   EXIT     the expected exit code (default 2)
 #   EXPECT   substrings that stderr must contain (stdout where EXIT is 0)
@@ -59,7 +62,7 @@ function(uwx_bad_input name)
   if(UWX_BAD_INPUT_LIST_ONLY OR (DEFINED CASE AND NOT CASE STREQUAL "" AND NOT CASE STREQUAL name))
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 1 A "PRE_RUN" "YAML;EXIT" "EDIT;ARGS;CMDLINE;EXPECT")
+  cmake_parse_arguments(PARSE_ARGV 1 A "PRE_RUN" "YAML;EXIT;GROW" "EDIT;ARGS;CMDLINE;EXPECT")
   if(NOT DEFINED A_EXIT)
     set(A_EXIT 2)
   endif()
@@ -93,6 +96,12 @@ function(uwx_bad_input name)
   file(REMOVE_RECURSE "${dir}")
   file(MAKE_DIRECTORY "${dir}")
   file(WRITE "${dir}/case.yaml" "${yaml}")
+  if(DEFINED A_GROW)
+    execute_process(COMMAND truncate -s "${A_GROW}" "${dir}/case.yaml" RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "bad_input case ${name}: truncate -s ${A_GROW} failed")
+    endif()
+  endif()
 
   if(A_PRE_RUN)
     file(WRITE "${dir}/base.yaml" "${UWX_BAD_INPUT_BASE}")
@@ -422,6 +431,68 @@ uwx_bad_input(max_memory_not_a_size ARGS --max-memory lots
   EXPECT "--max-memory lots: expected a size such as 8G or 500M")
 uwx_bad_input(second_yaml_document EDIT "  interval: 0.005\n" "  interval: 0.005\n---\ncase: other\n"
   EXPECT "case.yaml:23: a second YAML document (after a --- line): a case file is one document")
+
+# Hostile files (issue 21): each refused at its line, before anything is allocated or written.
+uwx_bad_input(empty_value EDIT "  spacing: 0.05" "  spacing:"
+  EXPECT "case.yaml:7: particles.spacing: expected a positive number in m, got nothing (null)")
+uwx_bad_input(domain_beyond_reason EDIT "hi: [1.0, 1.0]" "hi: [1.0e30, 1.0]"
+  EXPECT "case.yaml:5: domain: the domain (1e+30 x 1 m) holds 4e+32 lattice sites at particles.spacing = 0.05 m (line 7), more than 2e9")
+uwx_bad_input(domain_zero_size EDIT "hi: [1.0, 1.0]" "hi: [0.0, 1.0]"
+  EXPECT "case.yaml:5: domain.hi: must exceed domain.lo along x")
+uwx_bad_input(tab_indentation EDIT "  spacing: 0.05" "\tspacing: 0.05"
+  EXPECT "case.yaml:7: particles.spacing: YAML syntax error: "
+         "(the line is indented with a tab: YAML indents with spaces only)")
+uwx_bad_input(tab_indentation_after_spaces EDIT "  kernel: gaussian" "\tkernel: gaussian"
+  EXPECT "case.yaml:8: particles.kernel: YAML syntax error: illegal tab when looking for indentation")
+# "Billion laughs": nine levels of nine aliases (9^9 strings if expanded); yaml-cpp shares the
+# nodes, and the reader looks at the value's kind only.
+uwx_bad_input(alias_bomb
+  EDIT "case: tiny\n" "case: tiny\nlols:\n  a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n  b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n  c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\n  d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n  e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\n  f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n  g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n  h: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g]\n  i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h]\n"
+  EDIT "density: 1000" "density: *i"
+  EXPECT "case.yaml:21: materials.water.density: expected a positive number in kg/m^3, got a list")
+uwx_bad_input(alias_bomb_unknown_key
+  EDIT "case: tiny\n" "case: tiny\nlols:\n  a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n  b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n  c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\n  d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n  e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\n  f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n  g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n  h: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g]\n  i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h]\n"
+  EXPECT "case.yaml:2: lols: unknown key")
+uwx_bad_input(deep_nesting EDIT "  gravity: [0.0, -9.81]" "  gravity: [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[0]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]"
+  EXPECT "case.yaml:16: lists and maps nested more than 64 deep: not a case file")
+uwx_bad_input(file_of_100_megabytes GROW 100M
+  EXPECT "case.yaml: 104857600 bytes is not a case file (at most 16 MiB)")
+uwx_bad_input(nul_bytes GROW 4K
+  EXPECT "case.yaml:22: YAML syntax error: unknown escape character: \\x00")
+uwx_bad_input(only_a_comment YAML "# nothing here yet\n"
+  EXPECT "case.yaml: expected a YAML map of case settings at the top")
+uwx_bad_input(not_a_number_nan EDIT "density: 1000" "density: .nan"
+  EXPECT "case.yaml:11: materials.water.density: expected a positive number in kg/m^3, got \".nan\"")
+uwx_bad_input(not_a_number_nan_plain EDIT "  end: 0.01" "  end: nan"
+  EXPECT "case.yaml:18: time.end: expected a positive number in s, got \"nan\"")
+uwx_bad_input(infinite_value EDIT "    sound_speed: 20" "    sound_speed: .inf"
+  EXPECT "case.yaml:12: materials.water.sound_speed: expected a positive number in m/s, got \".inf\"")
+uwx_bad_input(infinite_value_plain EDIT "  end: 0.01" "  end: inf"
+  EXPECT "case.yaml:18: time.end: expected a positive number in s, got \"inf\"")
+uwx_bad_input(list_for_a_number EDIT "density: 1000" "density: [1000, 998]"
+  EXPECT "case.yaml:11: materials.water.density: expected a positive number in kg/m^3, got a list")
+uwx_bad_input(map_for_a_number EDIT "  cfl: 0.25" "  cfl: {value: 0.25}"
+  EXPECT "case.yaml:19: time.cfl: expected")
+uwx_bad_input(length_with_unit EDIT "  spacing: 0.05" "  spacing: 0.02 m"
+  EXPECT "case.yaml:7: particles.spacing: expected a positive number in m, got \"0.02 m\"" "without a unit suffix")
+uwx_bad_input(number_for_a_list EDIT "  gravity: [0.0, -9.81]" "  gravity: -9.81"
+  EXPECT "case.yaml:16: physics.gravity: expected a list of 2 numbers (one per dimension), got \"-9.81\"")
+uwx_bad_input(fill_lo_above_hi EDIT "lo: [0.0, 0.0], hi: [0.5, 0.5]" "lo: [0.5, 0.0], hi: [0.0, 0.5]"
+  EXPECT "case.yaml:14: fill[0]")
+uwx_bad_input(non_utf8_value EDIT "    density: 1000" "    density: 10${UWX_BYTE_FF}00"
+  EXPECT "case.yaml:11: materials.water.density: expected a positive number in kg/m^3, got \"10\\xFF00\" (it holds bytes that are not printable text)")
+uwx_bad_input(non_utf8_key EDIT "    sound_speed: 20" "    sound_speed: 20\n    c${UWX_BYTE_C0}lour: 1"
+  EXPECT "case.yaml:13: materials.water.c\\xC0lour: unknown key")
+uwx_bad_input(dimension_fraction EDIT "dimension: 2" "dimension: 2.5"
+  EXPECT "case.yaml:2: dimension: expected")
+# Found by fuzzing the case reader (tests/fuzz): a material name that is not one key-path part
+# (uncaught, exit 1, before), a stray comma (yaml-cpp 0.7 loops for ever on it, memory growing).
+uwx_bad_input(material_name_with_dot EDIT "  water:" "  water.x:"
+  EXPECT "case.yaml:10: materials: a material's name is one part of its keys' paths")
+uwx_bad_input(stray_comma YAML ", case: tiny\n"
+  EXPECT "case.yaml:1: YAML syntax error: unexpected ','")
+uwx_bad_input(integer_beyond_long ARGS --set checkpoint.keep=1e30
+  EXPECT "--set checkpoint.keep: expected an integer in")
 
 # The output folder holds an earlier run: refused without --overwrite, its files untouched.
 uwx_bad_input(checkpoint_every_without_unit EDIT "  interval: 0.005" "  interval: 0.005\ncheckpoint:\n  every: 100"

@@ -85,6 +85,16 @@ expect_refused(bad_keep "checkpoint\\.keep"
 file(WRITE "${WORK}/corrupt.h5" "not an HDF5 file\n")
 expect_refused(corrupt "checkpoint '${WORK}/corrupt\\.h5'"
                "${case}" --restart "${WORK}/corrupt.h5" -o "${run}" --quiet)
+# A real checkpoint cut to half its size (a copy that ran out of disk or time).
+file(SIZE "${ck}" ck_bytes)
+math(EXPR half "${ck_bytes} / 2")
+file(COPY_FILE "${ck}" "${WORK}/truncated.h5")
+execute_process(COMMAND truncate -s ${half} "${WORK}/truncated.h5")
+expect_refused(truncated "checkpoint '${WORK}/truncated\\.h5'"
+               "${case}" --restart "${WORK}/truncated.h5" -o "${run}" --quiet)
+# The checkpoint of another case file (a 2D dam break of other sizes and materials).
+expect_refused(another_case_file "differs from the checkpoint's at "
+               "${SRC}/inputs/dam_break_2d.yaml" --restart "${ck}" --quiet)
 
 # 3. The restart, into the checkpoint's folder (the default) without --overwrite.
 uwx("${case}" --set time.end=0.1 --set "checkpoint.every=100 steps" --restart "${ck}" --quiet)
