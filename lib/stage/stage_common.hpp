@@ -17,16 +17,37 @@
 #include "core/particles.hpp"
 #include "decomp/decomposition.hpp"
 #include "io/case_config.hpp"
+#include "io/hdf5_util.hpp"
 #include "io/log.hpp"
 #include "time/dt_control.hpp"
 
 namespace uwx {
 
-/// A non-finite value or an escaped particle: names the particle and the step.
+/// A non-finite value, an escaped particle or a collapsed time step: names the particle and the
+/// step. Thrown on every rank alike (throw_agreed_state_error), so that the run stops everywhere
+/// and rank 0 alone reports it.
 class StateError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The problem the ranks found (`local`: this rank's, empty if none; `severity`: which rank's to
+/// report when several found one, the largest, then the lowest rank) as the same StateError on
+/// every rank. Collective: no rank is left waiting in a collective for one that stopped.
+inline void throw_agreed_state_error(const std::string& local, double severity, MPI_Comm comm) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  struct {
+    double value;
+    int rank;
+  } mine{local.empty() ? -HUGE_VAL : severity, rank}, worst{};
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+  if (worst.value == -HUGE_VAL) return;
+  std::string msg = hdf5::bcast_string(local, comm, worst.rank);
+  if (size > 1) msg = fmt::format("rank {} of {}: {}", worst.rank, size, msg);
+  throw StateError(msg);
+}
 
 /// Counters for the progress line and the benchmarks.
 struct StageCounters {
@@ -221,11 +242,12 @@ void migrate_and_rebalance(Decomposition<D>& decomp, ParticleSet<D>& ps, long st
                        step, decomp.size(), before, last_cut_imbalance));
 }
 
-/// Throw StateError for the first owned particle with a non-finite state or outside the domain.
-/// `x_start` are the positions at the start of the step (named in the message).
+/// The first owned particle with a non-finite state or outside the domain, as a message ("" if
+/// none). `x_start` are the positions at the start of the step (named in the message).
 template <int D>
-void check_particles(const ParticleSet<D>& ps, const std::vector<Vec<D>>& x_start,
-                     const Box<D>& domain, const MirrorWalls<D>& walls, long step, double t) {
+std::string particle_state_problem(const ParticleSet<D>& ps, const std::vector<Vec<D>>& x_start,
+                                   const Box<D>& domain, const MirrorWalls<D>& walls, long step,
+                                   double t) {
   static const char* faces[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
   for (std::size_t i = 0; i < ps.n_owned; ++i) {
     const char* bad = !ps.x[i].allFinite()        ? "position"
@@ -235,29 +257,38 @@ void check_particles(const ParticleSet<D>& ps, const std::vector<Vec<D>>& x_star
                       : !std::isfinite(ps.e[i])   ? "internal energy"
                                                   : nullptr;
     if (bad)
-      throw StateError("step " + std::to_string(step) + " (t = " + std::to_string(t) +
-                       " s): particle id " + std::to_string(ps.id[i]) + " has a non-finite " + bad +
-                       " at x = " + format_vec<D>(x_start[i]) +
-                       " (the time step may be too large: lower time.cfl)");
+      return "step " + std::to_string(step) + " (t = " + std::to_string(t) + " s): particle id " +
+             std::to_string(ps.id[i]) + " has a non-finite " + bad +
+             " at x = " + format_vec<D>(x_start[i]) +
+             " (the time step may be too large: lower time.cfl)";
     for (int d = 0; d < D; ++d)
       for (int s = 0; s < 2; ++s) {
         const bool out = s == 0 ? ps.x[i][d] < domain.lo[d] : ps.x[i][d] > domain.hi[d];
         if (out)
-          throw StateError("step " + std::to_string(step) + " (t = " + std::to_string(t) +
-                           " s): particle id " + std::to_string(ps.id[i]) +
-                           (walls.has_wall(d, s) ? " escaped through the wall "
-                                                 : " left the domain through the open face ") +
-                           faces[2 * d + s] + " at x = " + format_vec<D>(ps.x[i]));
+          return "step " + std::to_string(step) + " (t = " + std::to_string(t) +
+                 " s): particle id " + std::to_string(ps.id[i]) +
+                 (walls.has_wall(d, s) ? " escaped through the wall "
+                                       : " left the domain through the open face ") +
+                 faces[2 * d + s] + " at x = " + format_vec<D>(ps.x[i]);
       }
   }
+  return "";
 }
 
-/// The dt-collapse error, naming the particle on this rank that sets the limit (largest
-/// c + |u| or |a|).
+/// StateError on every rank when any rank's particles are in a bad state (collective).
+template <int D>
+void check_particles(const ParticleSet<D>& ps, const std::vector<Vec<D>>& x_start,
+                     const Box<D>& domain, const MirrorWalls<D>& walls, long step, double t,
+                     MPI_Comm comm) {
+  throw_agreed_state_error(particle_state_problem(ps, x_start, domain, walls, step, t), 1.0, comm);
+}
+
+/// The dt-collapse error, naming the particle that sets the limit (largest c + |u| or |a| of all
+/// ranks). dt is the same on every rank, so every rank comes here (collective).
 template <int D>
 [[noreturn]] void throw_dt_collapse(const ParticleSet<D>& ps, const std::vector<Vec<D>>& acc,
                                     double dt, const DtLimits& limits, long step, double t,
-                                    double first_dt) {
+                                    double first_dt, MPI_Comm comm) {
   std::size_t worst = 0;
   double worst_val = -1;
   const bool acoustic = dt == limits.acoustic;
@@ -268,13 +299,15 @@ template <int D>
       worst = i;
     }
   }
-  throw StateError(
-      fmt::format("step {} (t = {:.6g} s): the time step collapsed to {:.3g} s (first step "
-                  "{:.3g} s); particle id {} at x = {} has {} = {:.4g}; the run is unstable "
-                  "(try a smaller time.cfl or time.force_factor)",
-                  step, t, dt, first_dt, ps.n_owned ? ps.id[worst] : 0,
-                  ps.n_owned ? format_vec<D>(ps.x[worst]) : "-",
-                  acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]", worst_val));
+  const std::string local = fmt::format(
+      "step {} (t = {:.6g} s): the time step collapsed to {:.3g} s (first step "
+      "{:.3g} s); particle id {} at x = {} has {} = {:.4g}; the run is unstable "
+      "(try a smaller time.cfl or time.force_factor)",
+      step, t, dt, first_dt, ps.n_owned ? ps.id[worst] : 0,
+      ps.n_owned ? format_vec<D>(ps.x[worst]) : "-", acoustic ? "c + |u| [m/s]" : "|a| [m/s^2]",
+      worst_val);
+  throw_agreed_state_error(local, worst_val, comm);
+  throw StateError(local);  // not reached: every rank's message is non-empty
 }
 
 }  // namespace uwx

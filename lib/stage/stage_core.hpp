@@ -154,7 +154,7 @@ class StageCore {
 
   void check_dt(double dt) const {
     if (!(dt >= 1e-4 * first_dt_))
-      throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_);
+      throw_dt_collapse(ps_, acc_, dt, dt_limits_, step_, t_, first_dt_, comm_);
   }
 
   /// x, v (and rho, and the stage's own fields) from the step's start by frac_dt, then the walls.
@@ -247,7 +247,7 @@ double StageCore<D, Stage>::step_predictor_corrector() {
   advance(dt);  // thesis eq. 2.35
   t_ += dt;
   ++step_;
-  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_, comm_);
   return dt;
 }
 
@@ -283,7 +283,7 @@ double StageCore<D, Stage>::step_position_verlet() {
   next_dt_ = dt_limits_.dt();
   t_ += dt;
   ++step_;
-  check_particles(ps_, start_.x, domain_, walls_, step_, t_);
+  check_particles(ps_, start_.x, domain_, walls_, step_, t_, comm_);
   return dt;
 }
 
