@@ -352,30 +352,37 @@ std::string provenance(int argc, char** argv, int ranks, std::chrono::system_clo
       std::string(host, static_cast<std::size_t>(host_len)), fmt::gmtime(start));
 }
 
+/// Rank 0 writes (or appends) a small file of the run's start or end; std::runtime_error naming
+/// the file and the system's reason (a full disk, say) if it cannot.
+void write_run_file(const fs::path& path, const std::string& text, bool append) {
+  errno = 0;
+  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
+  out << text;
+  if (!out.flush())
+    throw std::runtime_error(path.string() + ": cannot write" +
+                             (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+}
+
 /// provenance.txt: a run writes its block, a restart appends its own after a blank line, so the
 /// folder names every binary and command line that wrote into it.
 void record_provenance(const fs::path& dir, const std::string& block, bool restart) {
   const fs::path path = dir / "provenance.txt";
   const bool append = restart && fs::exists(path);
-  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
-  out << (append ? "\n" : "") << block;
-  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+  write_run_file(path, (append ? "\n" : "") + block, append);
 }
 
 /// How the run ended, appended to its provenance block: the time and the status (finished or
 /// stopped by a signal, with the checkpoint to continue from), the steps, the simulated time
 /// reached, the wall time and the rate, one key per line for a campaign's collection.
 void record_end(const fs::path& dir, const RunSummary& s) {
-  const fs::path path = dir / "provenance.txt";
-  std::ofstream out(path, std::ios::app);
   const std::time_t end = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  out << fmt::format(
+  std::string text = fmt::format(
       "end: {:%Y-%m-%dT%H:%M:%SZ}\nstatus: {}\nsteps: {}\nt_end: {:.9g}\n"
       "wall_seconds: {:.3f}\nparticle_steps_per_second: {:.4g}\n",
       fmt::gmtime(end), s.stopped_by_signal ? "stopped by signal" : "finished", s.steps, s.t_end,
       s.wall_seconds, s.particle_steps_per_second);
-  if (s.stopped_by_signal) out << "checkpoint: " << s.checkpoint << "\n";
-  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+  if (s.stopped_by_signal) text += "checkpoint: " + s.checkpoint + "\n";
+  write_run_file(dir / "provenance.txt", text, true);
 }
 
 /// `uwx campaign ...` is `uwx-campaign ...`: the executable beside this one takes over.
@@ -451,20 +458,34 @@ int main(int argc, char** argv) {
     }
     const std::string resolved = "# resolved by uwx " + std::string(version()) + " from " +
                                  cfg.source + "\n" + cfg.resolved_yaml + "\n";
-    int ok = 1;
+    // A folder that cannot take the run is bad input (exit 2); a write into it that fails (a
+    // full disk) is a run-time failure (exit 1), with the file and the cause.
+    int failed = 0;
     std::string err;
     if (rank == 0) {
       try {
         prepare_output(out, args.overwrite, restart, cfg.resolved_yaml);
-        if (!restart) std::ofstream(out / "config.resolved.yaml") << resolved;
-        record_provenance(out, provenance(argc, argv, size, started), restart);
       } catch (const std::exception& e) {
-        ok = 0;
+        failed = 2;
         err = e.what();
       }
+      if (!failed) {
+        try {
+          if (!restart) write_run_file(out / "config.resolved.yaml", resolved, false);
+          record_provenance(out, provenance(argc, argv, size, started), restart);
+        } catch (const std::exception& e) {
+          failed = 1;
+          err = e.what();
+        }
+      }
     }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-    if (!ok) throw ConfigError(err.empty() ? "cannot prepare the output folder" : err);
+    MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
+    if (failed == 1) {
+      if (rank == 0) fmt::print(stderr, "uwx: error: {}\n", err);
+      MPI_Finalize();
+      return 1;
+    }
+    if (failed) throw ConfigError(err.empty() ? "cannot prepare the output folder" : err);
     RunOptions opt;
     opt.out_dir = out.string();
     opt.progress = !args.quiet;
@@ -489,13 +510,9 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {  // cli::UsageError included
     if (rank == 0) fmt::print(stderr, "uwx: error: {}\n", e.what());
     rc = 2;
-  } catch (const StateError& e) {
-    if (size > 1)
-      fmt::print(stderr, "uwx: error (rank {} of {}): {}\n", rank, size, e.what());
-    else
-      fmt::print(stderr, "uwx: error: {}\n", e.what());
+  } catch (const StateError& e) {  // every rank has it (throw_agreed_state_error)
+    if (rank == 0) fmt::print(stderr, "uwx: error: {}\n", e.what());
     rc = 3;
-    if (size > 1) MPI_Abort(comm, rc);
   } catch (const std::exception& e) {
     fmt::print(stderr, "uwx: error (rank {} of {}): {}\n", rank, size, e.what());
     rc = 1;

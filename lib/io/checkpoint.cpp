@@ -22,7 +22,7 @@ using hdf5::Id;
 using hdf5::Where;
 
 constexpr const char* kFormatAttr = "uwx_checkpoint_format";
-constexpr const char* kReadContext = "HDF5 input";
+constexpr const char* kReadContext = hdf5::kInput;
 
 /// A root attribute of the file: one 8-byte scalar of CheckpointMeta.
 struct Scalar {
@@ -122,13 +122,8 @@ void unflatten(const std::vector<double>& flat, std::vector<Vec<D>>& a) {
 
 /// Every rank learns whether any rank failed; all then throw the message of the lowest such rank.
 void agree_or_throw(const std::string& path, const std::string& err, MPI_Comm comm) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  int mine = err.empty() ? size : rank, first = size;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-  if (first == size) return;
-  throw CheckpointError("checkpoint '" + path + "': " + hdf5::bcast_string(err, comm, first));
+  const std::string first = hdf5::first_error(err, comm);
+  if (!first.empty()) throw CheckpointError("checkpoint '" + path + "': " + first);
 }
 
 void read_attribute(hid_t file, const Where& w, const char* name, hid_t type, void* value) {
@@ -142,16 +137,13 @@ void read_attribute(hid_t file, const Where& w, const char* name, hid_t type, vo
   check(H5Aread(attr.get(), type, value), where, "H5Aread");
 }
 
-/// Read rows [offset, offset + count) of dataset `name`, which must have `global_n` rows of
-/// `ncomp` values of the class and size of `type`.
-void read_rows(hid_t file, const Where& w, const std::string& name, std::uint64_t global_n,
-               int ncomp, std::uint64_t offset, std::uint64_t count, hid_t type, void* buf) {
-  const Where where{w.file, name, kReadContext};
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-    throw std::runtime_error("dataset '" + name + "' is missing");
-  Id dset(check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), where, "H5Dopen2"), H5Dclose);
-  Id ftype(check_id(H5Dget_type(dset.get()), where, "H5Dget_type"), H5Tclose);
-  Id space(check_id(H5Dget_space(dset.get()), where, "H5Dget_space"), H5Sclose);
+/// Check that the open dataset `dset` (`name`) has `global_n` rows of `ncomp` values of the class
+/// and size of `type`, and that the file holds them: a corrupt file may declare more rows than it
+/// has bytes for (up to 2^64), so nothing is allocated for them before this check.
+void check_rows(hid_t dset, const Where& where, const std::string& name, std::uint64_t global_n,
+                int ncomp, hid_t type) {
+  Id ftype(check_id(H5Dget_type(dset), where, "H5Dget_type"), H5Tclose);
+  Id space(check_id(H5Dget_space(dset), where, "H5Dget_space"), H5Sclose);
   const int ndims = ncomp == 1 ? 1 : 2;
   hsize_t dims[2] = {0, 0};
   const bool shape_ok = H5Sget_simple_extent_ndims(space.get()) == ndims &&
@@ -161,7 +153,34 @@ void read_rows(hid_t file, const Where& w, const std::string& name, std::uint64_
       H5Tget_size(ftype.get()) != H5Tget_size(type))
     throw std::runtime_error("dataset '" + name + "' does not have " + std::to_string(global_n) +
                              " rows of " + std::to_string(ncomp) + " values of the expected type");
+  const hsize_t stored = H5Dget_storage_size(dset);
+  if (stored / (hsize_t(ncomp) * H5Tget_size(type)) < global_n)
+    throw std::runtime_error("dataset '" + name + "' has " + std::to_string(global_n) +
+                             " rows, but the file holds " + std::to_string(stored) +
+                             " bytes of them (truncated or corrupt)");
+}
+
+/// check_rows on dataset `name` of `file`.
+void check_dataset(hid_t file, const Where& w, const std::string& name, std::uint64_t global_n,
+                   int ncomp, hid_t type) {
+  const Where where{w.file, name, kReadContext};
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    throw std::runtime_error("dataset '" + name + "' is missing");
+  Id dset(check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), where, "H5Dopen2"), H5Dclose);
+  check_rows(dset.get(), where, name, global_n, ncomp, type);
+}
+
+/// Read rows [offset, offset + count) of dataset `name`, which must pass check_rows.
+void read_rows(hid_t file, const Where& w, const std::string& name, std::uint64_t global_n,
+               int ncomp, std::uint64_t offset, std::uint64_t count, hid_t type, void* buf) {
+  const Where where{w.file, name, kReadContext};
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+    throw std::runtime_error("dataset '" + name + "' is missing");
+  Id dset(check_id(H5Dopen2(file, name.c_str(), H5P_DEFAULT), where, "H5Dopen2"), H5Dclose);
+  check_rows(dset.get(), where, name, global_n, ncomp, type);
   if (count == 0) return;
+  const int ndims = ncomp == 1 ? 1 : 2;
+  Id space(check_id(H5Dget_space(dset.get()), where, "H5Dget_space"), H5Sclose);
   const hsize_t start[2] = {offset, 0}, local[2] = {count, hsize_t(ncomp)};
   check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, local, nullptr), where,
         "H5Sselect_hyperslab");
@@ -180,6 +199,7 @@ std::string read_text(hid_t file, const Where& w, const std::string& name) {
     if (H5Sget_simple_extent_ndims(space.get()) != 1)
       throw std::runtime_error("dataset '" + name + "' is not a text (1D) dataset");
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+    check_rows(dset.get(), where, name, n, 1, H5T_NATIVE_UINT8);  // before allocating n bytes
   }
   std::string text(static_cast<std::size_t>(n), '\0');
   read_rows(file, w, name, n, 1, 0, n, H5T_NATIVE_UINT8, text.data());
@@ -282,34 +302,41 @@ void write_checkpoint(const std::string& path, const ParticleSet<D>& ps, const C
   MPI_Allreduce(&local_n, &m.global_n, 1, MPI_UINT64_T, MPI_SUM, comm);
   const std::uint64_t checksum = global_checksum(ps, n, comm);
 
-  const std::string tmp = path + ".tmp";
-  const Where where{tmp, ""};
-  {
-    hdf5::QuietErrors quiet;
-    Id file(hdf5::create_parallel_file(tmp, comm, where), H5Fclose);
-    for (const Scalar& s : scalars(m))
-      hdf5::write_attribute(file.get(), where, s.name, s.type, s.value);
-    hdf5::write_attribute(file.get(), where, "checksum", H5T_NATIVE_UINT64, &checksum);
-    for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
-      using T = typename std::remove_cvref_t<decltype(d)>::Value;
-      const auto& a = ps.*d.member;
-      if constexpr (std::is_same_v<T, Vec<D>>)
-        write_dataset(file.get(), d.info.name, m.global_n, offset, n, D, component_type<T>(),
-                      flatten<D>(a, n).data());
-      else
-        write_dataset(file.get(), d.info.name, m.global_n, offset, n, 1, component_type<T>(),
-                      a.data());
-    });
-    auto put_text = [&](const char* name, const std::string& text) {  // rank 0's copy
-      write_dataset(file.get(), name, text.size(), 0, rank == 0 ? text.size() : 0, 1,
-                    H5T_NATIVE_UINT8, rank == 0 ? text.data() : nullptr);
-    };
-    put_text("config_yaml", m.config_yaml);
-    put_text("xdmf_series", m.xdmf_series);
-    put_text("tables", tables);
-    file.close(where, "H5Fclose");
-  }
-  hdf5::commit_file(tmp, path, comm, "checkpoint");
+  std::uint64_t row_bytes = 0;
+  int datasets = 3;  // the texts below
+  for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+    row_bytes += sizeof((ps.*d.member)[0]);  // a Vec<D> is D doubles
+    ++datasets;
+  });
+  const std::uint64_t text_bytes = m.config_yaml.size() + m.xdmf_series.size() + tables.size();
+  hdf5::write_whole_file(
+      path, comm, "checkpoint", m.global_n * row_bytes + text_bytes, datasets,
+      [&](const std::string& tmp) {
+        const Where where{tmp, ""};
+        hdf5::QuietErrors quiet;
+        Id file(hdf5::create_parallel_file(tmp, comm, where), H5Fclose);
+        for (const Scalar& s : scalars(m))
+          hdf5::write_attribute(file.get(), where, s.name, s.type, s.value);
+        hdf5::write_attribute(file.get(), where, "checksum", H5T_NATIVE_UINT64, &checksum);
+        for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+          using T = typename std::remove_cvref_t<decltype(d)>::Value;
+          const auto& a = ps.*d.member;
+          if constexpr (std::is_same_v<T, Vec<D>>)
+            write_dataset(file.get(), d.info.name, m.global_n, offset, n, D, component_type<T>(),
+                          flatten<D>(a, n).data(), comm);
+          else
+            write_dataset(file.get(), d.info.name, m.global_n, offset, n, 1, component_type<T>(),
+                          a.data(), comm);
+        });
+        auto put_text = [&](const char* name, const std::string& text) {  // rank 0's copy
+          write_dataset(file.get(), name, text.size(), 0, rank == 0 ? text.size() : 0, 1,
+                        H5T_NATIVE_UINT8, rank == 0 ? text.data() : nullptr, comm);
+        };
+        put_text("config_yaml", m.config_yaml);
+        put_text("xdmf_series", m.xdmf_series);
+        put_text("tables", tables);
+        file.close(where, "H5Fclose");
+      });
 }
 
 CheckpointMeta read_checkpoint_meta(const std::string& path, MPI_Comm comm) {
@@ -332,6 +359,12 @@ Checkpoint<D> read_checkpoint(const std::string& path, MPI_Comm comm) {
       throw std::runtime_error("it holds a " + std::to_string(ck.meta.dimension) + "D state, not " +
                                std::to_string(D) + "D");
     const std::uint64_t n = ck.meta.global_n;
+    // Every dataset holds global_n rows before any is allocated (global_n is read from the file).
+    for_each_desc(checkpoint_fields<D>(), [&](const auto& d) {
+      using T = typename std::remove_cvref_t<decltype(d)>::Value;
+      check_dataset(file, w, d.info.name, n, std::is_same_v<T, Vec<D>> ? D : 1,
+                    component_type<T>());
+    });
     const std::uint64_t lo = n * rank / size, count = n * (rank + 1) / size - lo;
     ParticleSet<D>& ps = ck.particles;
     ps.resize(count);

@@ -110,8 +110,15 @@ void CsvWriter::row(const std::vector<double>& values) {
 
 void CsvWriter::write_line(const std::string& line) {
   if (std::fputs(line.c_str(), file_.get()) < 0 || std::fputc('\n', file_.get()) == EOF ||
-      std::fflush(file_.get()) != 0)
-    throw std::runtime_error("CsvWriter: cannot write to '" + path_ + "': " + std::strerror(errno));
+      std::fflush(file_.get()) != 0) {
+    const int err = errno;
+    // Part of the row may have reached the file (a full disk takes what fits): close it and cut
+    // it back to its last whole row, so that the table the failed run leaves reads as it did.
+    file_.reset();
+    std::error_code ec;
+    std::filesystem::resize_file(path_, bytes_, ec);
+    throw std::runtime_error("CsvWriter: cannot write to '" + path_ + "': " + std::strerror(err));
+  }
   bytes_ += line.size() + 1;
 }
 

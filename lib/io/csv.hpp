@@ -40,7 +40,8 @@ class CsvWriter {
 
   /// Append one row, one value per column, in the shortest text that reads back exactly (e.g.
   /// 0.1, 1e-300, inf, nan), then flush. Not collective: rank 0 writes, other ranks only check the
-  /// size (std::invalid_argument). Throws std::runtime_error on rank 0 if writing fails.
+  /// size (std::invalid_argument). Throws std::runtime_error on rank 0 if writing fails (naming
+  /// the file and the cause); the file is then closed, cut back to its last whole row.
   void row(const std::vector<double>& values);
 
   const std::string& path() const { return path_; }

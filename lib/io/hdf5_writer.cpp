@@ -127,7 +127,7 @@ std::vector<double> pad_to_3(const std::vector<Vec<D>>& a, std::size_t n) {
 
 void write_dataset(hid_t file, const std::string& name, std::uint64_t global_n,
                    std::uint64_t offset, std::uint64_t local_n, int ncomp, hid_t type,
-                   const void* data) {
+                   const void* data, MPI_Comm comm) {
   QuietHdf5Errors quiet;
   const Where where{hdf5::file_name(file), name};
   if (ncomp < 1 || offset + local_n > global_n || (local_n > 0 && data == nullptr))
@@ -170,9 +170,15 @@ void write_dataset(hid_t file, const std::string& name, std::uint64_t global_n,
   H5Id dxpl(check_id(H5Pcreate(H5P_DATASET_XFER), where, "H5Pcreate"), H5Pclose);
   check(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), where, "H5Pset_dxpl_mpio");
   static const std::uint64_t kNoData = 0;  // HDF5 rejects a null buffer even for no elements
-  check(H5Dwrite(dset.get(), type, mem_space.get(), file_space.get(), dxpl.get(),
-                 data ? data : &kNoData),
-        where, "H5Dwrite");
+  std::string err;
+  if (H5Dwrite(dset.get(), type, mem_space.get(), file_space.get(), dxpl.get(),
+               data ? data : &kNoData) < 0)
+    err = hdf5::failure(where, "H5Dwrite");
+  // The raw data is where a full disk shows, and on some ranks only (those whose slab did not
+  // fit): a rank that threw alone would close the file, a collective call, while the others
+  // create the next dataset, and both would wait for ever.
+  err = hdf5::first_error(err, comm);
+  if (!err.empty()) throw std::runtime_error(err);
   dset.close(where, "H5Dclose");
 }
 
@@ -191,65 +197,84 @@ H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, doub
   if (rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
   MPI_Allreduce(&local_n, &global_n, 1, MPI_UINT64_T, MPI_SUM, comm);
 
+  // The datasets of the file in its order: put(name, ncomp, type, values) for each, values() making
+  // (or returning) this rank's rows when the file is written. The registry's `always` fields in
+  // their own type, then the rank and the connectivity, then the requested ones as float64.
   H5Output out;
   out.global_n = global_n;
-  const std::string tmp = path + ".tmp";
-  const Where where{tmp, ""};
-  {
-    QuietHdf5Errors quiet;
-    H5Id file(hdf5::create_parallel_file(tmp, comm, where), H5Fclose);
-
-    const std::int64_t step64 = step;
-    const int dimension = D;
-    write_attribute(file.get(), where, "time", H5T_NATIVE_DOUBLE, &time);
-    write_attribute(file.get(), where, "step", H5T_NATIVE_INT64, &step64);
-    write_attribute(file.get(), where, "dimension", H5T_NATIVE_INT, &dimension);
-
-    auto put = [&](const std::string& name, int ncomp, ElemType t, const void* data) {
-      write_dataset(file.get(), name, global_n, offset, local_n, ncomp, native_type(t), data);
-      if (name != out.geometry && name != out.topology) out.attributes.push_back({name, ncomp, t});
-    };
-    const std::size_t n = ps.n_owned;
-    // The registry's fields in its order: `always` ones in their own type, then the rank and the
-    // connectivity, then the requested ones as float64.
+  const std::size_t n = ps.n_owned;
+  auto datasets = [&](auto&& put) {
     ParticleSet<D>::for_each_field([&](const auto& d) {
       using T = typename std::remove_cvref_t<decltype(d)>::Value;
       if (d.info.output != FieldOutput::always) return;
       const auto& a = ps.*d.member;
       if constexpr (std::is_same_v<T, Vec<D>>) {
         put(d.member == &ParticleSet<D>::x ? out.geometry : d.info.name, 3, ElemType::f64,
-            pad_to_3<D>(a, n).data());
+            [&] { return pad_to_3<D>(a, n); });
       } else if (same_member(d.member, &ParticleSet<D>::vol)) {
         // V = m/rho of the written state (the volume of the last density pass lags a step's
         // continuity update): what ParaView's SPH filters (SPH Volume Interpolator, SPH Plane
         // Interpolator) weigh the particles by.
-        std::vector<double> volume(n);
-        for (std::size_t i = 0; i < n; ++i) volume[i] = ps.m[i] / ps.rho[i];
-        put(d.info.name, 1, ElemType::f64, volume.data());
+        put(d.info.name, 1, ElemType::f64, [&] {
+          std::vector<double> volume(n);
+          for (std::size_t i = 0; i < n; ++i) volume[i] = ps.m[i] / ps.rho[i];
+          return volume;
+        });
       } else {
-        put(d.info.name, 1, elem_type<T>(), a.data());
+        put(
+            d.info.name, 1, elem_type<T>(), [&]() -> const auto& { return a; });
       }
     });
-    put("rank", 1, ElemType::i32, std::vector<std::int32_t>(n, rank).data());
-    std::vector<std::int64_t> connectivity(n);
-    std::iota(connectivity.begin(), connectivity.end(), static_cast<std::int64_t>(offset));
-    put(out.topology, 1, ElemType::i64, connectivity.data());
+    put("rank", 1, ElemType::i32, [&] { return std::vector<std::int32_t>(n, rank); });
+    put(out.topology, 1, ElemType::i64, [&] {
+      std::vector<std::int64_t> connectivity(n);
+      std::iota(connectivity.begin(), connectivity.end(), static_cast<std::int64_t>(offset));
+      return connectivity;
+    });
     ParticleSet<D>::for_each_field([&](const auto& d) {
       using T = typename std::remove_cvref_t<decltype(d)>::Value;
       if constexpr (!std::is_same_v<T, Vec<D>>) {
         if (d.info.output != FieldOutput::on_request) return;
         if (std::find(requested.begin(), requested.end(), d.info.name) == requested.end()) return;
-        const auto& a = ps.*d.member;
-        std::vector<double> values(n);
-        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<double>(a[i]);
-        put(d.info.name, 1, ElemType::f64, values.data());
+        put(d.info.name, 1, ElemType::f64, [&] {
+          const auto& a = ps.*d.member;
+          std::vector<double> values(n);
+          for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<double>(a[i]);
+          return values;
+        });
       }
     });
-    for (const auto& [name, values] : extra) put(name, 1, ElemType::f64, values.data());
+    for (const auto& e : extra)  // not a structured binding: clang 14 cannot capture one
+      put(
+          e.first, 1, ElemType::f64, [&]() -> const auto& { return e.second; });
+  };
 
-    file.close(where, "H5Fclose");
-  }
-  hdf5::commit_file(tmp, path, comm);
+  std::uint64_t row_bytes = 0;
+  int count = 0;
+  datasets([&](const std::string&, int ncomp, ElemType t, const auto&) {
+    row_bytes += static_cast<std::uint64_t>(ncomp) * H5Tget_size(native_type(t));
+    ++count;
+  });
+  hdf5::write_whole_file(
+      path, comm, "HDF5 output", global_n * row_bytes, count, [&](const std::string& tmp) {
+        const Where where{tmp, ""};
+        QuietHdf5Errors quiet;
+        H5Id file(hdf5::create_parallel_file(tmp, comm, where), H5Fclose);
+
+        const std::int64_t step64 = step;
+        const int dimension = D;
+        write_attribute(file.get(), where, "time", H5T_NATIVE_DOUBLE, &time);
+        write_attribute(file.get(), where, "step", H5T_NATIVE_INT64, &step64);
+        write_attribute(file.get(), where, "dimension", H5T_NATIVE_INT, &dimension);
+        datasets([&](const std::string& name, int ncomp, ElemType t, const auto& values) {
+          const auto& rows = values();
+          write_dataset(file.get(), name, global_n, offset, local_n, ncomp, native_type(t),
+                        rows.data(), comm);
+          if (name != out.geometry && name != out.topology)
+            out.attributes.push_back({name, ncomp, t});
+        });
+        file.close(where, "H5Fclose");
+      });
   return out;
 }
 

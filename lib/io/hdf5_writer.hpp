@@ -1,7 +1,8 @@
 #pragma once
 // Parallel HDF5 output of particle fields: one file per output time, written collectively with
 // the MPI-IO driver. Each rank writes its owned particles as one contiguous slab; ghosts are never
-// written. The file is written under `path + ".tmp"` and renamed to `path` once complete.
+// written. The file is written under `path + ".tmp"` and renamed to `path` once complete; a
+// failed write (a full disk) removes the .tmp (hdf5::write_whole_file).
 #include <hdf5.h>
 #include <mpi.h>
 
@@ -57,9 +58,11 @@ H5Output write_fields_h5(const std::string& path, const ParticleSet<D>& ps, doub
 /// Collectively create dataset `name` in the open file `file` with global shape global_n (x ncomp
 /// when ncomp > 1) and element type `type` (an HDF5 native type, used in memory and in the file),
 /// and write this rank's `local_n` rows from `data` at row `offset` with a collective transfer.
-/// Ranks with local_n == 0 take part with an empty selection (data may then be null).
+/// Ranks with local_n == 0 take part with an empty selection (data may then be null). The ranks
+/// of `comm` (the file's) agree on the transfer: when it fails on one (its slab did not fit on
+/// the disk), all throw std::runtime_error with that rank's message, together.
 void write_dataset(hid_t file, const std::string& name, std::uint64_t global_n,
                    std::uint64_t offset, std::uint64_t local_n, int ncomp, hid_t type,
-                   const void* data);
+                   const void* data, MPI_Comm comm);
 
 }  // namespace uwx

@@ -8,8 +8,10 @@
 
 namespace uwx {
 
-/// Rank 0 writes `text` to `path` (via a .tmp and a rename); every rank learns of a failure
-/// (std::runtime_error naming the file). Collective.
+/// Rank 0 writes `text` to `path` (via `path.tmp` and a rename: a reader, or a run killed
+/// meanwhile, finds the earlier file or the new one whole); every rank learns of a failure
+/// (std::runtime_error naming the file and the cause, e.g. "No space left on device"), after
+/// which the earlier file is as it was and no .tmp is left. Collective.
 void write_text_file(const std::filesystem::path& path, const std::string& text, MPI_Comm comm);
 
 /// Rank 0 reads `path`; every rank gets its bytes, or std::runtime_error naming the file.

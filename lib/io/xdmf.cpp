@@ -3,13 +3,13 @@
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 #include <utility>
 
 #include "io/format_double.hpp"
+#include "io/text_file.hpp"
 
 namespace uwx {
 namespace {
@@ -83,14 +83,6 @@ std::string relative_to(const std::string& h5_path, const std::string& xmf_path)
   const fs::path dir = fs::absolute(xmf_path).parent_path().lexically_normal();
   const fs::path rel = h5.lexically_relative(dir);
   return rel.empty() ? h5.generic_string() : rel.generic_string();
-}
-
-std::string bcast_string(std::string s, MPI_Comm comm) {
-  unsigned long long len = s.size();
-  MPI_Bcast(&len, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
-  s.resize(static_cast<std::size_t>(len));
-  if (len > 0) MPI_Bcast(s.data(), static_cast<int>(len), MPI_CHAR, 0, comm);
-  return s;
 }
 
 /// `s` with %, tab, newline, comma and colon written as %XX (the separators of the step record).
@@ -281,25 +273,7 @@ std::string XdmfSeries::xml() const {
 }
 
 void XdmfSeries::write_index() const {
-  int rank = 0;
-  MPI_Comm_rank(comm_, &rank);
-  std::string err;
-  if (rank == 0) {
-    const std::string tmp = xmf_path_ + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-      f << xml();
-      f.close();
-      if (!f) err = "cannot write '" + tmp + "'";
-    }
-    if (err.empty()) {
-      std::error_code ec;
-      std::filesystem::rename(tmp, xmf_path_, ec);
-      if (ec) err = "cannot rename '" + tmp + "' to '" + xmf_path_ + "': " + ec.message();
-    }
-  }
-  err = bcast_string(err, comm_);
-  if (!err.empty()) throw std::runtime_error("XdmfSeries: " + err);
+  write_text_file(xmf_path_, xml(), comm_);  // whole or not at all: through a .tmp and a rename
 }
 
 }  // namespace uwx

@@ -158,11 +158,28 @@ OpenTables open_tables(Stage& stage, const fs::path& out, const CheckpointMeta* 
   return tables;
 }
 
+/// Rank 0 removes the `*.tmp` files in `out`: the writes a killed run left unfinished (every
+/// output goes to a .tmp that is renamed when complete), which nothing reads; the files the run
+/// rewrites replace theirs, but one it does not reach (a shorter time.end) would stay for ever.
+void remove_unfinished_writes(const fs::path& out, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank != 0) return;
+  std::string removed;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec))
+    if (e.path().extension() == ".tmp" && e.is_regular_file(ec) && fs::remove(e.path(), ec))
+      removed += (removed.empty() ? "" : ", ") + e.path().filename().string();
+  if (!removed.empty())
+    log_line(comm, "uwx: removed the unfinished writes of an interrupted run: " + removed);
+}
+
 /// A restart: the stage from the checkpoint, the schedule, config.resolved.yaml and the XDMF
 /// index with the earlier field files (collective). Returns the checkpoint's metadata.
 CheckpointMeta resume_run(Stage& stage, XdmfSeries& series, Schedule& sched, const CaseConfig& cfg,
                           const RunOptions& opt, const fs::path& out, MPI_Comm comm) {
   CheckpointMeta meta = stage.restore(opt.restart_file);
+  remove_unfinished_writes(out, comm);
   std::vector<XdmfStep> steps;
   try {
     steps = decode_xdmf_steps(meta.xdmf_series);

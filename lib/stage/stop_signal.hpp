@@ -4,7 +4,8 @@
 // after every step and agrees on it across the ranks.
 namespace uwx {
 
-/// Installs the handlers of SIGTERM and SIGUSR1 for its lifetime; restores the earlier ones and
+/// Installs the handlers of SIGTERM and SIGUSR1 (and ignores SIGXFSZ, so that a write past
+/// `ulimit -f` fails and is reported) for its lifetime; restores the earlier ones and
 /// clears the flag when destroyed. They nest: `uwx` holds one from its start (a signal during the
 /// set-up stops the run after its first step), each run loop its own; only the outermost
 /// installs, restores and clears.
