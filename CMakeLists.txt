@@ -18,6 +18,9 @@ option(UWX_WERROR "Treat compiler warnings as errors" OFF)
 option(UWX_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(UWX_BUILD_TESTS "Build the test suite" ON)
 option(UWX_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+# libFuzzer targets for the input readers (tests/fuzz, scripts/fuzz): clang only; everything built
+# here (uwx_core, uwx_decomp, the executables) gets coverage instrumentation, ASan and UBSan.
+option(UWX_FUZZ "Build the libFuzzer targets under tests/fuzz (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No fused multiply-add contraction: the same expression gives the same bits wherever it is
@@ -28,6 +31,31 @@ if(UWX_WERROR)
 endif()
 if(UWX_NATIVE)
   add_compile_options(-march=native)
+endif()
+
+if(UWX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "UWX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang (Debian: clang libclang-rt-14-dev)")
+  endif()
+  # The fuzz targets link -fsanitize=fuzzer (tests/fuzz); the code under test is instrumented for
+  # coverage and checked by ASan and UBSan (every UBSan finding is fatal).
+  set(UWX_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link ${UWX_SANITIZE})
+  add_link_options(${UWX_SANITIZE})
+endif()
+
+# The checked build of `scripts/test --sanitize` (docs/reliability.md): AddressSanitizer with its
+# leak checker, UndefinedBehaviorSanitizer (every finding fatal) and libstdc++'s bounds assertions.
+option(UWX_SANITIZERS "Build with ASan, UBSan and _GLIBCXX_ASSERTIONS (scripts/test --sanitize)" OFF)
+if(UWX_SANITIZERS)
+  set(UWX_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                          -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized misfires on the instrumented code (a loop counter in
+  # diag/bubble.hpp); the default build keeps the warning, as an error.
+  add_compile_options(${UWX_SANITIZER_FLAGS} -Wno-maybe-uninitialized)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
+  add_link_options(${UWX_SANITIZER_FLAGS})
 endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
@@ -58,4 +86,8 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(UWX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UWX_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -87,6 +87,8 @@ std::string transition_json(const BubbleSizing& b);
 /// The sizing back from a transition.json file (ConfigError naming the file and the key when it
 /// cannot be read); the numbers round-trip exactly.
 BubbleSizing read_transition_json(const std::string& path);
+/// The same from the file's text (tests/fuzz); `path` names the file in messages.
+BubbleSizing parse_transition_json(const std::string& text, const std::string& path);
 
 /// One log line: t*, P0, R0 and the three radii.
 std::string transition_summary(const BubbleSizing& b);

@@ -14,6 +14,10 @@ BubbleSizing read_transition_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot be read (the explosion run's bubble sizing)");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_transition_json(text, path);
+}
+
+BubbleSizing parse_transition_json(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);  // JSON is YAML 1.2 flow syntax
