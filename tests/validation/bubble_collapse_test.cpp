@@ -116,6 +116,20 @@ Collapse run_collapse(std::vector<std::string> overrides, double t_stop,
   return c;
 }
 
+/// The uniform CI-sized run (dx = 0.18 m), to 1.35 times the later of the two references'
+/// minima, run once for the tests that compare with it.
+const Collapse& uniform_collapse() {
+  static const Collapse c = [] {
+    bubble::RpParams km = collapse_reference();
+    km.keller_miksis = true;
+    km.c = 1500.0;
+    const double t_min = std::max(bubble::solve_rayleigh_plesset(collapse_reference()).t_min,
+                                  bubble::solve_rayleigh_plesset(km).t_min);
+    return run_collapse({"particles.spacing=0.18"}, 1.35 * t_min);
+  }();
+  return c;
+}
+
 }  // namespace
 
 // The case file holds the state the reference starts from.
@@ -139,7 +153,7 @@ TEST(BubbleCollapse, CaseFileHoldsTheRayleighPlessetState) {
 TEST(BubbleCollapse, FirstMinimumTimeFollowsRayleighPlesset) {
   const bubble::RpParams rp = collapse_reference();
   const bubble::RpResult ref = bubble::solve_rayleigh_plesset(rp);
-  const Collapse c = run_collapse({"particles.spacing=0.18"}, 1.35 * ref.t_min);
+  const Collapse& c = uniform_collapse();
   const double err = (c.t_min - ref.t_min) / ref.t_min;
   std::printf(
       "bubble collapse, dx = %g m, %llu particles: %ld steps in %.1f s; t_min = %.5f s (RP "
@@ -167,7 +181,7 @@ TEST(BubbleCollapse, RefinedCollapseGoesDeeperThanItsCoarseLattice) {
   const Collapse refined = run_collapse({"particles.spacing=0.18", "refinement.regions[0].level=1",
                                          "refinement.regions[0].radius=0.9"},
                                         t_stop, kRefinedCase);
-  const Collapse uniform = run_collapse({"particles.spacing=0.18"}, t_stop, kCase);
+  const Collapse& uniform = uniform_collapse();
   const double err = (refined.t_min - ref.t_min) / ref.t_min;
   std::printf(
       "refined collapse: %llu particles, %ld steps in %.1f s; t_min = %.5f s (KM %.5f s, error "
