@@ -124,6 +124,39 @@ add_test(NAME paraview.xdmf_readers
 set_tests_properties(paraview.xdmf_readers PROPERTIES LABELS paraview ENVIRONMENT "${UWX_MPI_ENV}"
                                                       SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600)
 
+# Faults on 4 ranks: a rank killed mid-run (the others stop, the run continues from its
+# checkpoint), a rank that finds a bad state (all stop, one message). Both CTest slots: four
+# oversubscribed ranks beside other tests slow everything many-fold.
+add_test(NAME fault.dying_rank
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault/dying_rank.sh $<TARGET_FILE:uwx>
+                 ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_dying_rank)
+set_tests_properties(fault.dying_rank PROPERTIES LABELS fault ENVIRONMENT "${UWX_MPI_ENV}"
+                                                 PROCESSORS 2 TIMEOUT 600)
+
+# The soak: the CI-sized explosion run 20 times on 1-4 ranks, bitwise the same bubble.csv, to
+# t = 0.05 s (past the first collapse at 0.041 s; the case's own end is 0.08 s). Label soak,
+# outside the default suite (~10 min): `scripts/test --soak` runs it (CI does).
+add_test(NAME soak.explosion_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault/soak.sh $<TARGET_FILE:uwx>
+                 ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/soak 20 ""
+                 0.05)
+set_tests_properties(soak.explosion_runs PROPERTIES LABELS soak ENVIRONMENT "${UWX_MPI_ENV}"
+                                                    PROCESSORS 2 TIMEOUT 3600)
+
+# Faults during output (tests/fault/*.py, docs/reliability.md): 20 SIGKILLs at random instants
+# and writes, restarted to bitwise the uninterrupted run (~25 s); a full disk (a small tmpfs,
+# mounted by the test: skipped where it cannot mount) and a file size limit (~15 s). They read
+# the HDF5 output with h5py: the system's python3 (Debian's python3-h5py), skipped without it.
+find_program(UWX_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(UWX_SYSTEM_PYTHON3 python3)
+foreach(name kill_during_output full_disk)
+  add_test(NAME fault.${name}
+           COMMAND ${UWX_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fault/${name}.py
+                   $<TARGET_FILE:uwx> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_${name})
+  set_tests_properties(fault.${name} PROPERTIES LABELS fault ENVIRONMENT "${UWX_MPI_ENV}"
+                                                SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
+
 if(UWX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

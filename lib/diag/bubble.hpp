@@ -43,7 +43,10 @@ inline void contour_length_area(const std::vector<double>& f, int nx, int ny, do
       const double v[4] = {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
       const double cx[4] = {0, 1, 1, 0}, cy[4] = {0, 0, 1, 1};
       int mask = 0;
-      for (int k = 0; k < 4; ++k) mask |= (v[k] > 0) << k;
+      // Not `mask |= (v[k] > 0) << k`: GCC 12 with -fsanitize=undefined reads an uninitialised
+      // copy of k in that form (the checked build, scripts/sanitize, then fails).
+      for (int k = 0; k < 4; ++k)
+        if (v[k] > 0) mask |= 1 << k;
       if (mask == 0 || mask == 15) continue;
       // Crossing points on the four edges k: corner k -> corner k+1.
       double px[4], py[4];
