@@ -222,7 +222,8 @@ TYPED_TEST(NeighbourSearchTest, CellListOrderIndependentOfStorage) {
   Points<D> x = lattice_points<D>(D == 1 ? 60 : D == 2 ? 20 : 8, 0.05, 0.0);
   const Points<D> r = uniform_points<D>(TestFixture::n / 2, -0.2, 1.2, 23);
   x.insert(x.end(), r.begin(), r.end());
-  for (std::size_t k = 0; k < 60; ++k) x.push_back(x[7 * k]);
+  const std::size_t distinct = x.size();
+  for (std::size_t k = 0; k < 60; ++k) x.push_back(x[(7 * k) % distinct]);
   const std::size_t n = x.size();
   std::mt19937_64 rng(29);
   std::vector<std::uint64_t> ids(n);
