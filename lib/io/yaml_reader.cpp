@@ -180,10 +180,12 @@ std::vector<YAML::Node> load_all(const std::string& text) {
   DocumentStart doc;
   int last = -1;
   while (parser.HandleNextDocument(doc)) {
-    if (doc.mark.pos == last)
-      throw YAML::ParserException(doc.mark, std::string("unexpected '") +
-                                                text[static_cast<std::size_t>(last)] +
-                                                "' (a ',' belongs inside [ ] or { })");
+    if (doc.mark.pos == last) {
+      const std::size_t at = static_cast<std::size_t>(last);
+      throw YAML::ParserException(
+          doc.mark, "unexpected '" + shown_bytes(text.substr(at < text.size() ? at : 0, 1)) +
+                        "' (a ',' belongs inside [ ] or { })");
+    }
     last = doc.mark.pos;
   }
   return YAML::LoadAll(text);
