@@ -27,14 +27,6 @@ namespace {
 std::string file_path;
 YAML::Node a_case;  // what the checkpoint's case is compared with
 
-// A small resolved case (the differences are found key by key, so any case does).
-constexpr const char* kCase = R"(case: fuzz
-dimension: 2
-domain: {lo: [0, 0], hi: [1, 1]}
-particles: {spacing: 0.05}
-time: {end: 0.01}
-)";
-
 void write_file(const std::uint8_t* data, std::size_t size) {
   std::FILE* f = std::fopen(file_path.c_str(), "wb");
   if (!f || (size && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0) {
@@ -48,7 +40,7 @@ void write_file(const std::uint8_t* data, std::size_t size) {
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   uwx::fuzz::init_mpi(argc, argv);
   file_path = uwx::fuzz::temp_dir() + "/checkpoint_000000001.h5";
-  a_case = YAML::Load(kCase);
+  a_case = YAML::Load(uwx::fuzz::kRestartCase);
   return 0;
 }
 

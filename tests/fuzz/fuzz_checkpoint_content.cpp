@@ -114,12 +114,6 @@ std::vector<Seed> g_seeds;
 std::string g_checking;  // the seed LLVMFuzzerInitialize checks
 std::string g_path;
 YAML::Node g_case;
-constexpr const char* kCase = R"(case: fuzz
-dimension: 2
-domain: {lo: [0, 0], hi: [1, 1]}
-particles: {spacing: 0.05}
-time: {end: 0.01}
-)";
 
 [[noreturn]] void die(const std::string& msg) {
   std::fprintf(stderr, "fuzz_checkpoint_content: %s\n", msg.c_str());
@@ -1109,7 +1103,7 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   // not a fresh mmap of ASan's each time (which was 70 % of an execution).
   H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
   g_path = uwx::fuzz::temp_dir() + "/checkpoint_000000001.h5";
-  g_case = YAML::Load(kCase);
+  g_case = YAML::Load(uwx::fuzz::kRestartCase);
   const char* env = std::getenv("UWX_FUZZ_CHECKPOINT_SEEDS");
   const std::string dir = env && *env ? env : UWX_FUZZ_CHECKPOINT_SEEDS_DIR;
   std::vector<std::string> files;

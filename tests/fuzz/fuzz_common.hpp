@@ -11,6 +11,15 @@
 
 namespace uwx::fuzz {
 
+/// A small resolved case that a checkpoint's case is compared with (restart_difference finds the
+/// differences key by key, so any case does).
+constexpr const char* kRestartCase = R"(case: fuzz
+dimension: 2
+domain: {lo: [0, 0], hi: [1, 1]}
+particles: {spacing: 0.05}
+time: {end: 0.01}
+)";
+
 /// MPI_Init_thread once, its allocations hidden from LeakSanitizer (Open MPI keeps some of them
 /// without a pointer to them until exit: a report of those would stop every fuzzing run). No
 /// MPI_Finalize: libFuzzer ends the process with exit(), and MPI_Finalize would orphan more.
