@@ -267,6 +267,12 @@ int run_slurm_task(const fs::path& dir, std::size_t index, const std::string& uw
     log << fmt::format("[{}] {}: scontrol requeue {}\n", clock_now(), r.id, id);
     log.flush();
     const CommandResult q = run_command({"scontrol", "requeue", id});
+    // The requeue stops every process of the job, scontrol among them: ended by that stop's
+    // signal, it had been heard (the controller stops a job only once it took the request).
+    if (q.code == 128 + SIGTERM || q.code == 128 + SIGKILL) {
+      log << "scontrol was stopped by the requeue it asked for\n";
+      return 0;
+    }
     if (q.code != 0) {
       log << "scontrol requeue " << id << " failed: " << q.output << "\n";
       return 1;

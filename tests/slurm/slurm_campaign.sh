@@ -98,12 +98,20 @@ start=$(date +%s)
 cat "$work/submit.log"
 # Slurm holds a requeued job for two minutes before it may start again (its begin time); the
 # test does not wait for that: it releases them at once.
+# Not `squeue` alone to see whether jobs remain: it lists pending, running and completing jobs,
+# and a job that is being requeued is for a moment none of these (REQUEUED).
+unfinished() {
+  squeue -h -r -t all -o %T 2>/dev/null |
+    grep -v -x -E 'COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|BOOT_FAIL|DEADLINE|PREEMPTED'
+}
 ok=0
+quiet=0
 for _ in $(seq 1 600); do
   for j in $(squeue -h -r -t PD -o "%i %r" | awk '$2 == "BeginTime" {print $1}'); do
     scontrol update JobId="$j" StartTime=now 2>/dev/null
   done
-  if [ -z "$(squeue -h -r 2>/dev/null)" ]; then ok=1; break; fi
+  if [ -z "$(unfinished)" ]; then quiet=$((quiet + 1)); else quiet=0; fi
+  if [ $quiet -ge 3 ]; then ok=1; break; fi
   sleep 1
 done
 "$uwxc" status "$work/slurm" > "$work/status.log" 2>&1
