@@ -404,6 +404,19 @@ int exec_campaign(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "campaign") return exec_campaign(argc, argv);
   const auto started = std::chrono::system_clock::now();
+  // Open MPI's default shared-file-pointer component (sharedfp sm) guards every file MPI-IO opens
+  // with a POSIX semaphore named after the file's base name (/dev/shm/sem.OMPIO_<name>): a rank
+  // killed while it holds it leaves it taken, and the next open of that name on the machine (the
+  // restart writing the same field file) waits for ever. uwx uses no shared file pointers; the
+  // other components lock a file beside the output instead (the kernel releases the lock of a
+  // process that dies), which a restart removes with the unfinished writes. A user's choice
+  // (OMPI_MCA_sharedfp set) is kept.
+  ::setenv("OMPI_MCA_sharedfp", "^sm", 0);
+  // A rank that waits for a message gives its core away instead of spinning on it: the same
+  // speed with a core per rank (tnt55g_ci on 2 ranks here: 18.75 s either way), 36x faster with
+  // more ranks than cores (4 ranks on 2 cores, the first 0.01 s: 157 s spinning, 4.3 s
+  // yielding; docs/performance.md "Waiting ranks"). A user's own setting is kept.
+  ::setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
   MPI_Init(&argc, &argv);
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = 0, size = 1;

@@ -158,9 +158,17 @@ OpenTables open_tables(Stage& stage, const fs::path& out, const CheckpointMeta* 
   return tables;
 }
 
-/// Rank 0 removes the `*.tmp` files in `out`: the writes a killed run left unfinished (every
-/// output goes to a .tmp that is renamed when complete), which nothing reads; the files the run
-/// rewrites replace theirs, but one it does not reach (a shorter time.end) would stay for ever.
+/// Whether a file name is an unfinished write: a `.tmp` (every output goes to one that is renamed
+/// when complete), or a file MPI-IO keeps beside an HDF5 one while it is open
+/// (`<name>.h5.tmp-<job>.lock` of Open MPI's lockedfile component, `<name>.h5.tmp.locktest.0`).
+bool unfinished_write(const std::string& name) {
+  return name.ends_with(".tmp") || name.find(".h5.tmp-") != std::string::npos ||
+         name.find(".h5.tmp.") != std::string::npos;
+}
+
+/// Rank 0 removes the unfinished writes in `out` that a killed run left, which nothing reads; the
+/// files the run rewrites replace theirs, but one it does not reach (a shorter time.end) would
+/// stay for ever.
 void remove_unfinished_writes(const fs::path& out, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
@@ -168,7 +176,8 @@ void remove_unfinished_writes(const fs::path& out, MPI_Comm comm) {
   std::string removed;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(out, ec))
-    if (e.path().extension() == ".tmp" && e.is_regular_file(ec) && fs::remove(e.path(), ec))
+    if (unfinished_write(e.path().filename().string()) && e.is_regular_file(ec) &&
+        fs::remove(e.path(), ec))
       removed += (removed.empty() ? "" : ", ") + e.path().filename().string();
   if (!removed.empty())
     log_line(comm, "uwx: removed the unfinished writes of an interrupted run: " + removed);

@@ -112,7 +112,20 @@ def checkpoint_checksum(path):
 
 
 def tmp_files(folder):
-    return sorted(os.path.basename(p) for p in glob.glob(os.path.join(folder, "*.tmp")))
+    """The unfinished writes in a folder: the .tmp files and what MPI-IO keeps beside one while
+    it is open (`<name>.tmp-<job>.lock`, `<name>.tmp.locktest.0`), as uwx recognises them."""
+    names = set()
+    for pattern in ("*.tmp", "*.h5.tmp-*", "*.h5.tmp.*"):
+        names.update(os.path.basename(p) for p in glob.glob(os.path.join(folder, pattern)))
+    return sorted(names)
+
+
+def stale_semaphores(case="quickstart"):
+    """Open MPI's sharedfp sm semaphores named after a run's files (/dev/shm/sem.OMPIO_<name>):
+    one a killed rank leaves taken makes the next open of that name wait for ever; uwx selects
+    the other components, so none should exist."""
+    return sorted(glob.glob("/dev/shm/sem.OMPIO_" + case + "*") +
+                  glob.glob("/dev/shm/sem.OMPIO_checkpoint_*"))
 
 
 def same_field_file(a, b, by_id=False):

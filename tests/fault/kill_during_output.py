@@ -23,7 +23,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from fault_common import (Failure, check, checkpoint_checksum, checkpoints, mpi_env,  # noqa: E402
-                          read_bytes, run, same_field_file, tmp_files, uwx_command, xmf_files)
+                          read_bytes, run, same_field_file, stale_semaphores, tmp_files,
+                          uwx_command, xmf_files)
 
 
 def start(cmd, log_path):
@@ -183,6 +184,9 @@ def main():
         if restart_from:
             check_removed(log, leftovers, f"kill {k}")
 
+        sems = stale_semaphores()
+        check(not sems, f"kill {k}: MPI-IO semaphores left that the next open would wait on: "
+              f"{sems}")
         tmps = tmp_files(out)
         kinds = [("checkpoint" if t.startswith("checkpoint_") else
                   "index" if t.endswith(".xmf.tmp") else
