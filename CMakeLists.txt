@@ -68,6 +68,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Threads inside a rank: the pair loops (stage/stage_core.hpp for_each_owned), OMP_NUM_THREADS.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Git QUIET)
 
 add_subdirectory(decomp)

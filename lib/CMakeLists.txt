@@ -3,7 +3,7 @@ file(GLOB_RECURSE UWX_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(uwx_core STATIC ${UWX_LIB_SOURCES})
 target_include_directories(uwx_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(uwx_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(uwx_core PUBLIC uwx_decomp MPI::MPI_CXX Eigen3::Eigen yaml-cpp fmt::fmt
+target_link_libraries(uwx_core PUBLIC uwx_decomp MPI::MPI_CXX OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp fmt::fmt
                                       ${HDF5_C_LIBRARIES})
 target_compile_definitions(uwx_core PUBLIC ${HDF5_DEFINITIONS})
 # `uwx-campaign collect` plots with tools/plot_campaign.py (or the installed copy).

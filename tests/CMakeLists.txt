@@ -4,7 +4,10 @@ include(GoogleTest)
 
 # Every MPI launch in CTest goes through this (root and oversubscription allowed for CI).
 set(UWX_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
-set(UWX_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# More ranks and threads than cores run here: waiting ranks yield their core (as uwx sets for
+# itself) and OpenMP threads sleep (OMP_WAIT_POLICY=PASSIVE; ThreadIndependence in
+# rank_independence_test) instead of spinning.
+set(UWX_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1;OMP_WAIT_POLICY=PASSIVE")
 
 # Unit tests: one executable, MPI initialised by main.cpp, one CTest entry per test.
 file(GLOB_RECURSE UWX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)

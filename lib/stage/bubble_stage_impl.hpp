@@ -393,13 +393,14 @@ void BubbleStage<D, Kernel>::summation_pass() {
   const std::size_t n = ps_.n_owned;
   [[maybe_unused]] const double r2max = kernel_.radius2;
   if constexpr (Variable) x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
-  nbrs_.reset(n);
+  nbrs_.reset(n, pair_loop_threads());
   this->for_each_owned([&](std::uint32_t i) {
     [[maybe_unused]] const double hi = ps_.h[i];
     [[maybe_unused]] const int li = adapt::level_of(ps_.id[i]);
     double sigma = 0.0;
     std::uint64_t visits = 0;
-    nbrs_.begin(i);
+    const int thread = thread_index();
+    nbrs_.begin(i, thread);
     const auto term = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
       if constexpr (Variable) {
         const int lj = adapt::level_of(ps_.id[j]);
@@ -412,14 +413,14 @@ void BubbleStage<D, Kernel>::summation_pass() {
       } else {
         sigma += kernel_.w_r2(r2);
       }
-      nbrs_.add(j);
+      nbrs_.add(thread, j);
       ++visits;
     };
     if constexpr (Variable)
       lcells_.for_each_neighbour(ps_.x[i], hi, term, reach_slack());
     else
       cells_.for_each_neighbour(ps_.x[i], r2max, term);
-    nbrs_.end(i);
+    nbrs_.end(i, thread);
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
     return visits;

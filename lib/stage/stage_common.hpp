@@ -62,7 +62,12 @@ struct StageCounters {
 struct StageTimers {
   double exchange_seconds = 0.0;  ///< halo exchange and refresh, migration, rebalancing
   double compute_seconds = 0.0;   ///< ghosts, cell list, density, EOS, forces
-  std::uint64_t halo_ghosts = 0;  ///< halo ghosts received, summed over evaluations
+  // The parts of compute_seconds (the benchmarks' breakdown per pass):
+  double ghosts_cells_seconds = 0.0;  ///< mirror ghosts and the cell-list build
+  double density_seconds = 0.0;       ///< density_pass
+  double eos_seconds = 0.0;           ///< eos_pass
+  double force_seconds = 0.0;         ///< mirror refresh and force_pass
+  std::uint64_t halo_ghosts = 0;      ///< halo ghosts received, summed over evaluations
 };
 
 /// What the steps after a checkpoint depend on besides the owned particles (whose storage order

@@ -21,6 +21,7 @@
 
 #include "bc/mirror_walls.hpp"
 #include "core/particles.hpp"
+#include "core/threads.hpp"
 #include "decomp/decomposition.hpp"
 #include "io/case_config.hpp"
 #include "nbr/cell_list.hpp"
@@ -84,12 +85,23 @@ class StageCore {
   /// visited, which the counters sum. A pass that calls it is declared [[gnu::flatten]], so that
   /// the loop, f and f's pair loop are compiled as one loop body, as a hand-written loop is: GCC 12
   /// otherwise calls f per particle, and the 3D dam break's force pass runs 7 % slower.
+  /// On several threads (core/threads.hpp) the particles are dealt out in blocks; f(i) writes
+  /// i's results only, so each is the same whichever thread computes it.
   template <class F>
   void for_each_owned(F&& f) {
     const std::size_t n = ps_.n_owned;
+    const std::vector<std::uint32_t>& order = cells_.sorted();
     std::uint64_t visits = 0;
-    for (const std::uint32_t i : cells_.sorted())
-      if (i < n) visits += f(i);
+    const int threads = pair_loop_threads();
+    if (threads == 1) {
+      for (const std::uint32_t i : order)
+        if (i < n) visits += f(i);
+    } else {
+      const std::size_t m = order.size();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64) reduction(+ : visits)
+      for (std::size_t k = 0; k < m; ++k)
+        if (order[k] < n) visits += f(order[k]);
+    }
     counters_.neighbour_visits += visits;
   }
 
@@ -148,7 +160,9 @@ class StageCore {
   double last_cut_imbalance_ = 0.0;  ///< max/mean load right after the last re-cut
 
  private:
-  Stage& stage() { return static_cast<Stage&>(*this); }
+  Stage& stage() {
+    return static_cast<Stage&>(*this);
+  }
 
   void reorder();
 
@@ -204,16 +218,23 @@ void StageCore<D, Stage>::evaluate() {
   const double t1 = MPI_Wtime();
   walls_.make_ghosts(ps_, ghost_src_, &ghost_axes_);  // images of owned and halo particles
   cells_.build(ps_.x, ps_.key, ps_.size(), grid_box_, support_);
+  const double t_cells = MPI_Wtime();
   stage().density_pass();
+  const double t_density = MPI_Wtime();
   stage().eos_pass();
   const double t2 = MPI_Wtime();
   decomp_.halo().refresh(ps_, comm_);
   const double t3 = MPI_Wtime();
   walls_.refresh(ps_, ghost_src_);
   stage().force_pass();
+  const double t4 = MPI_Wtime();
   ++counters_.evaluations;
   timers_.exchange_seconds += (t1 - t0) + (t3 - t2);
-  timers_.compute_seconds += (t2 - t1) + (MPI_Wtime() - t3);
+  timers_.compute_seconds += (t2 - t1) + (t4 - t3);
+  timers_.ghosts_cells_seconds += t_cells - t1;
+  timers_.density_seconds += t_density - t_cells;
+  timers_.eos_seconds += t2 - t_density;
+  timers_.force_seconds += t4 - t3;
 }
 
 template <int D, class Stage>

@@ -2,7 +2,8 @@
 // break run for 200 steps, a refined 2D dam break (split, merge, variable h) for 1500, and a 1D
 // TNT-water shock tube (shock stage: variable h, burn) for 1200, and a 3D spherical charge in water
 // (shock stage, octant with mirror symmetry planes, a sphere fill) for 60, on MPI_COMM_WORLD are
-// compared, particle by particle (sorted by id), with the same run on rank 0 alone.
+// compared, particle by particle (sorted by id), with the same run on rank 0 alone; and some of
+// them with two threads in each rank (OpenMP, core/threads.hpp) against one thread on one rank.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/threads.hpp"
 #include "decomp/particle_pack.hpp"
 #include "io/case_config.hpp"
 #include "io/yaml_reader.hpp"
@@ -143,14 +145,18 @@ std::vector<PackedParticle<D>> run(const char* text, long steps, MPI_Comm comm, 
   return all;
 }
 
+/// The run on every rank (with `threads` threads in each) against the run on rank 0 alone with
+/// one thread.
 template <int D, class Stage>
-void expect_rank_independent(const char* text, long steps) {
+void expect_rank_independent(const char* text, long steps, int threads = 1) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   double t_par = 0, t_ser = 0;
   StageCounters c_par, c_ser;
+  set_pair_loop_threads(threads);
   const auto par = run<D, Stage>(text, steps, MPI_COMM_WORLD, &t_par, &c_par);
+  set_pair_loop_threads(1);
   unsigned long long migrated = c_par.migrated, migrated_all = 0;
   MPI_Reduce(&migrated, &migrated_all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
   if (rank == 0) {
@@ -169,10 +175,10 @@ void expect_rank_independent(const char* text, long steps) {
       for (int d = 0; d < D; ++d) dx_max = std::max(dx_max, std::abs(xp[d] - xs[d]));
     }
     std::printf(
-        "%dD, %d ranks vs 1, %ld steps, %zu particles (%llu migrations, %llu "
+        "%dD, %d ranks x %d threads vs 1 x 1, %ld steps, %zu particles (%llu migrations, %llu "
         "rebalances on rank 0): %zu differ (max |dx| %.3g m)\n",
-        D, size, steps, ser.size(), migrated_all, static_cast<unsigned long long>(c_par.rebalances),
-        differ, dx_max);
+        D, size, threads, steps, ser.size(), migrated_all,
+        static_cast<unsigned long long>(c_par.rebalances), differ, dx_max);
     EXPECT_EQ(differ, 0u) << "bitwise identity with the 1-rank run";
   }
   MPI_Barrier(MPI_COMM_WORLD);
@@ -226,6 +232,26 @@ TEST(RankIndependence, InterfaceRefinedBubble2DBitwise) {
 TEST(RankIndependence, ShockSphere3DBitwise) {
   // 60 steps (t = 25 us): the charge has burnt and the shock has crossed the rank cuts.
   expect_rank_independent<3, ShockStage<3, GaussianKernel<3>>>(kShockSphere3D, 60);
+}
+
+// Threads inside each rank (core/threads.hpp): two a rank against one thread on one rank. The
+// cases cover the continuity density's cell-list walk, the summation density's recorded
+// neighbours (one buffer a thread), the colour-gradient pass and the shock stage's variable h.
+TEST(ThreadIndependence, DamBreak3DTwoThreadsBitwise) {
+  expect_rank_independent<3, BubbleStage<3, GaussianKernel<3>>>(kCase3D, 60, 2);
+}
+
+TEST(ThreadIndependence, TwoPhaseBubbleTwoThreadsBitwise) {
+  expect_rank_independent<2, BubbleStage<2, GaussianKernel<2>>>(kCaseBubble, 100, 2);
+}
+
+TEST(ThreadIndependence, RefinedBubble2DTwoThreadsBitwise) {
+  expect_rank_independent<2, BubbleStage<2, WendlandC2Kernel<2>>>(test::kRefinedBubble2D.c_str(),
+                                                                  300, 2);
+}
+
+TEST(ThreadIndependence, ShockSphere3DTwoThreadsBitwise) {
+  expect_rank_independent<3, ShockStage<3, GaussianKernel<3>>>(kShockSphere3D, 40, 2);
 }
 
 }  // namespace uwx

@@ -1,6 +1,7 @@
 // A NeighbourList recorded during a cell-list traversal replays the same neighbours in the same
 // order with bitwise the same dx and r^2 (so the bubble stage's force pass sees what a second
-// cell-list traversal would have given it), per point, whatever order the points were recorded in.
+// cell-list traversal would have given it), per point, whatever order the points were recorded in
+// and however many threads recorded them.
 #include "nbr/neighbour_list.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,8 @@ struct Visit {
 };
 
 template <int D>
-void expect_replay_is_the_traversal(std::size_t n, double radius, std::uint64_t seed) {
+void expect_replay_is_the_traversal(std::size_t n, double radius, std::uint64_t seed,
+                                    int threads = 1) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec<D>> x(n);
@@ -43,15 +45,16 @@ void expect_replay_is_the_traversal(std::size_t n, double radius, std::uint64_t 
     };
   };
   NeighbourList<D> list;
-  list.reset(n);
+  list.reset(n, threads);
   std::vector<std::vector<Visit>> traversal(n);
   for (const std::uint32_t i : cells.sorted()) {  // the stages' order, not 0..n-1
-    list.begin(i);
+    const int t = static_cast<int>(i % threads);  // as threads would share the points
+    list.begin(i, t);
     cells.for_each_neighbour(x[i], r2max, [&](std::uint32_t j, const Vec<D>& dx, double r2) {
-      list.add(j);
+      list.add(t, j);
       record(traversal[i])(j, dx, r2);
     });
-    list.end(i);
+    list.end(i, t);
   }
   std::size_t pairs = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -75,11 +78,15 @@ TEST(NeighbourList, ReplaysTheCellListTraversalBitwise3D) {
   expect_replay_is_the_traversal<3>(4000, 0.15, 11);
 }
 
+TEST(NeighbourList, ReplaysWhatSeveralThreadsRecorded) {
+  expect_replay_is_the_traversal<3>(4000, 0.15, 13, 3);
+}
+
 TEST(NeighbourList, ResetForgetsTheLastEvaluation) {
   NeighbourList<3> list;
   list.reset(2);
   list.begin(0);
-  list.add(1);
+  list.add(0, 1);
   list.end(0);
   EXPECT_EQ(list.pairs(), 1u);
   list.reset(2);
