@@ -517,6 +517,12 @@ int main(int argc, char** argv) {
                                "{:.3e} particle-steps/s, {:.3e} neighbour visits/s",
                                s.particles, s.steps, s.t_end, s.wall_seconds,
                                s.particle_steps_per_second, s.neighbour_visits_per_second));
+    if (s.stages.size() > 1)
+      for (const StageFigures& f : s.stages)
+        log_line(comm, fmt::format("uwx:   {}: {} particles, {} steps in {:.2f} s on {} rank(s), "
+                                   "{:.3e} particle-steps/s, {:.3e} neighbour visits/s",
+                                   f.name, f.particles, f.steps, f.wall_seconds, f.ranks,
+                                   f.particle_steps_per_second, f.neighbour_visits_per_second));
     if (!s.refinement.empty()) log_line(comm, "uwx: refinement: " + s.refinement);
     log_line(comm, "uwx: open in ParaView: " + s.xmf_path);
     log_line(comm, "uwx: to continue: --restart " + s.checkpoint);

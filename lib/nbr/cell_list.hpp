@@ -190,6 +190,31 @@ class CellList {
     }
   }
 
+  /// out[i] = the largest value[j] over the points j of the 3^D cells around point i's own, for
+  /// the points of the last build: a bound on value over every point a query from x_i visits
+  /// (a stage with a variable h bounds each particle's query radius with it).
+  void stencil_max(const std::vector<double>& value, std::vector<double>& out) const {
+    const std::size_t ncell = start_.size() - 1;
+    std::vector<double> own(ncell, -std::numeric_limits<double>::infinity());
+    for (std::size_t c = 0; c < ncell; ++c)
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+        own[c] = std::max(own[c], value[sorted_[k]]);
+    std::vector<double> around(ncell);
+    const long nx = dims_[0], ny = D >= 2 ? dims_[1] : 1, nz = D >= 3 ? dims_[2] : 1;
+    for (long cz = 0; cz < nz; ++cz)
+      for (long cy = 0; cy < ny; ++cy)
+        for (long cx = 0; cx < nx; ++cx) {
+          double m = -std::numeric_limits<double>::infinity();
+          for (long z = std::max(0L, cz - 1); z <= std::min(nz - 1, cz + 1); ++z)
+            for (long y = std::max(0L, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
+              for (long x = std::max(0L, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
+                m = std::max(m, own[static_cast<std::size_t>((z * ny + y) * nx + x)]);
+          around[static_cast<std::size_t>((cz * ny + cy) * nx + cx)] = m;
+        }
+    out.resize(cell_of_.size());
+    for (std::size_t i = 0; i < cell_of_.size(); ++i) out[i] = around[cell_of_[i]];
+  }
+
   /// Point indices in cell order (the traversal order with the best locality).
   const std::vector<std::uint32_t>& sorted() const { return sorted_; }
   /// The position of sorted()[k] as binned by the last build.

@@ -111,6 +111,8 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
 
   void burn();
   double burn_fraction(std::size_t i, const JwlEos& j) const;
+  /// The pair loops' search radius for particle i (see h_near_).
+  double query_radius(std::uint32_t i) const;
   template <bool Continuity, bool Viscous, bool Curved>
   [[gnu::flatten]] void force_pass_impl();
 
@@ -123,6 +125,8 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   Geometry geometry_ = Geometry::planar;  ///< 1D: slab, cylinder or sphere about x = 0
 
   std::vector<double> de_, phi_max_;
+  /// Per particle of the cell list, the largest h in its cell's stencil (CellList::stencil_max).
+  std::vector<double> h_near_;
   std::vector<double> e_start_, m_start_;
 };
 

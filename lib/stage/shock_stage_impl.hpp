@@ -118,17 +118,28 @@ void ShockStage<D, Kernel>::prepare_evaluation() {
 }
 
 template <int D, class Kernel>
+double ShockStage<D, Kernel>::query_radius(std::uint32_t i) const {
+  // Every pair of i within the support K h_ij lies in the stencil of i's cell (cells are at least
+  // K h_max wide), so K (h_i + h_near_i)/2 bounds it; 1e-12 more keeps the rounding of that
+  // product from dropping a pair that K (h_i + h_max)/2 would keep: the same pairs are visited.
+  const double K = Kernel::support, hi = ps_.h[i];
+  return std::min(K * 0.5 * (hi + h_near_[i]) * (1 + 1e-12), K * 0.5 * (hi + h_max_));
+}
+
+template <int D, class Kernel>
 void ShockStage<D, Kernel>::density_pass() {
   const std::size_t n = ps_.n_owned;
+  // The largest h around each particle: where the products have expanded (h several h0) the
+  // water around them would otherwise search the products' support.
+  cells_.stencil_max(ps_.h, h_near_);
   if (cfg_.density == DensityModel::continuity) {
     for (std::size_t i = 0; i < n; ++i) ps_.vol[i] = ps_.m[i] / ps_.rho[i];
     return;
   }
   // Summation density with h_ij (thesis eqs. 2.22-2.24): sigma_i = sum_j W(r_ij, h_ij).
-  const double K = Kernel::support;
   this->for_each_owned([&](std::uint32_t i) {
     const double hi = ps_.h[i];
-    const double rq = K * 0.5 * (hi + h_max_);
+    const double rq = query_radius(i);
     double sigma = 0.0;
     std::uint64_t visits = 0;
     cells_.for_each_neighbour(ps_.x[i], rq * rq, [&](std::uint32_t j, const Vec<D>&, double r2) {
@@ -172,7 +183,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
   // the same pair terms and -a p_i u_i/(rho_i r_i), so that the shells' kinetic + internal energy
   // sum_i w_i m_i (u_i^2/2 + e_i) is conserved by the semi-discrete form, as in the planar case.
   const std::size_t n = ps_.n_owned;
-  const double K = Kernel::support, eps2 = cfg_.av_epsilon * cfg_.av_epsilon;
+  const double eps2 = cfg_.av_epsilon * cfg_.av_epsilon;
   const double alpha = cfg_.av_alpha, beta = cfg_.av_beta;
   const int a = geometry_exponent(geometry_);
   const double r_min = 1e-3 * cfg_.spacing;
@@ -192,7 +203,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
         const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
         const double w_i = Curved ? weight(i) : 1.0;
         const double pv_i = w_i * ps_.p[i] * ps_.vol[i] * ps_.vol[i];
-        const double rq = K * 0.5 * (hi + h_max_);
+        const double rq = query_radius(i);
         Vec<D> force = Vec<D>::Zero();  // m_i dv_i/dt from pressure (2.25)
         Vec<D> av = Vec<D>::Zero();     // dv_i/dt from the Monaghan viscosity (2.26)
         double work = 0.0;              // m_i de_i/dt from pressure (2.25)

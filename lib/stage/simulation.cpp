@@ -20,6 +20,7 @@
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
 #include "stage/charge_cases.hpp"
+#include "stage/rank_zero_run.hpp"
 #include "stage/stage.hpp"
 #include "stage/stop_signal.hpp"
 
@@ -250,6 +251,9 @@ RunSummary summarise(const Stage& stage, long first_step, double wall_seconds,
   s.neighbour_visits_per_second = total_visits[1] / wall;
   s.refinement = stage.refinement_summary();
   s.transition = stage.transition();
+  s.stages.push_back(StageFigures{stage.name(), s.particles, s.steps - first_step, s.wall_seconds,
+                                  s.particle_steps_per_second, s.neighbour_visits_per_second,
+                                  stage.ranks()});
   unsigned long long counts[3] = {stage.counters().wall_putbacks, stage.counters().migrated, 0};
   unsigned long long totals[3] = {0, 0, 0};
   MPI_Allreduce(counts, totals, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
@@ -403,6 +407,17 @@ RunSummary run_one(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) 
   return run_stage(cfg, opt, comm);
 }
 
+/// On several ranks, the words that say a 1D stage runs on rank 0 alone; else empty.
+std::string alone_note(MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  if (size == 1) return "";
+  return fmt::format(
+      "; on rank 0 alone, the other {} waiting (it is too small to share: its "
+      "halo exchange would cost more than its compute)",
+      size - 1);
+}
+
 /// An explosion run: the charge's shock stage (1D spherical) until the transition, then the
 /// bubble stage from the sized bubble, both in the output folder. A restart continues the stage
 /// its checkpoint holds: the shock stage's (1D), then the bubble stage from the start; or the
@@ -413,6 +428,7 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   const bool restart_bubble =
       restart && read_checkpoint_meta(opt.restart_file, comm).dimension == cfg.dimension;
   std::optional<bubble::BubbleSizing> sizing;
+  std::vector<StageFigures> shock_figures;
   // charge.bubble_start: transition: the shock stage's state at t*, which the bubble stage maps.
   std::shared_ptr<const bubble::RadialProfile> profile;
   const auto read_profile = [&](const fs::path& dir) {
@@ -441,12 +457,14 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
     const CaseConfig shock = shock_case(cfg);
     log_line(comm, fmt::format("uwx: stage 1 of 2: the shock stage of {:.6g} kg of TNT (radius "
                                "{:.4g} m) at {:g} m depth, 1D spherical ({} shells across the "
-                               "charge, out to {:.4g} m), until the transition",
+                               "charge, out to {:.4g} m), until the transition{}",
                                cfg.charge.mass, charge_radius(cfg.charge.mass),
-                               cfg.charge.transition.depth, cfg.charge.shock_shells, shock.hi[0]));
+                               cfg.charge.transition.depth, cfg.charge.shock_shells, shock.hi[0],
+                               alone_note(comm)));
     RunOptions shock_opt = opt;
     shock_opt.final_checkpoint = false;
-    const RunSummary first = run_one(shock, shock_opt, comm);
+    const RunSummary first =
+        run_on_rank_zero(comm, [&](MPI_Comm solo) { return run_one(shock, shock_opt, solo); });
     if (first.stopped_by_signal) return first;
     if (!first.transition)
       throw std::runtime_error(fmt::format(
@@ -454,6 +472,7 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
           "products' pressure never came within {:g} of the K1 law; see {})",
           first.t_end, cfg.charge.transition.tolerance, (out / "transition.csv").string()));
     sizing = first.transition;
+    shock_figures = first.stages;
     read_profile(out);
     if (profile)
       log_line(comm, fmt::format("uwx: stage 2 of 2: the bubble stage, because the transition "
@@ -474,13 +493,21 @@ RunSummary run_explosion(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm 
   if (!restart_bubble) bubble_opt.restart_file.clear();  // the bubble stage starts afresh
   RunSummary second = run_one(bubble_case, bubble_opt, comm);
   second.transition = sizing;
+  if (!restart_bubble)
+    second.stages.insert(second.stages.begin(), shock_figures.begin(), shock_figures.end());
   return second;
 }
 
 }  // namespace
 
 RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt, MPI_Comm comm) {
-  return cfg.charge.enabled ? run_explosion(cfg, opt, comm) : run_one(cfg, opt, comm);
+  if (cfg.charge.enabled) return run_explosion(cfg, opt, comm);
+  if (cfg.dimension == 1) {
+    if (const std::string note = alone_note(comm); !note.empty())
+      log_line(comm, "uwx: a 1D case" + note);
+    return run_on_rank_zero(comm, [&](MPI_Comm solo) { return run_one(cfg, opt, solo); });
+  }
+  return run_one(cfg, opt, comm);
 }
 
 }  // namespace uwx

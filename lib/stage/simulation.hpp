@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bubble/transition.hpp"
 #include "io/case_config.hpp"
@@ -27,6 +28,17 @@ struct RunOptions {
   bool final_checkpoint = true;
 };
 
+/// One stage's figures in a run (an explosion run has two).
+struct StageFigures {
+  std::string name;  ///< "shock stage", "bubble stage"
+  std::uint64_t particles = 0;
+  long steps = 0;             ///< steps of this invocation
+  double wall_seconds = 0.0;  ///< of this invocation's steps
+  double particle_steps_per_second = 0.0;
+  double neighbour_visits_per_second = 0.0;
+  int ranks = 1;  ///< the ranks the stage ran on
+};
+
 struct RunSummary {
   std::uint64_t particles = 0;
   long first_step = 0;  ///< 0, or the step of the restart checkpoint
@@ -43,6 +55,9 @@ struct RunSummary {
   bool stopped_by_signal = false;  ///< SIGTERM/SIGUSR1: checkpointed and stopped before the end
   /// The transition, if it fired (shock stage with transition:, or an explosion run).
   std::optional<bubble::BubbleSizing> transition;
+  /// Each stage's figures in the order they ran (rank 0's; empty on the others where a stage
+  /// ran on rank 0 alone).
+  std::vector<StageFigures> stages;
 };
 
 /// Run the case; a bubble-stage case with a charge: section runs the charge's shock stage first

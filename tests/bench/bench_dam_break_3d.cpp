@@ -1,6 +1,8 @@
 // Whole-solver throughput on the 3D dam break (inputs/dam_break_3d.yaml, 128,000 particles at
-// the default spacing): BubbleStage<3, Gaussian> stepped for a fixed number of steps on one rank,
-// one thread, compared with a DualSPHysics 5.4 anchor. See docs/performance.md.
+// the default spacing): BubbleStage<3, Gaussian> stepped for a fixed number of steps, compared
+// with a DualSPHysics 5.4 anchor. Under mpirun the figures are the whole run's (visits summed
+// over the ranks, the slowest rank's wall, visits/s per core = per rank and thread; threads:
+// OMP_NUM_THREADS). See docs/performance.md.
 //
 // Usage: bench_dam_break_3d [--2d] [--spacing DX] [--steps N] [--warmup N] [--repeat N]
 //                           [--set key.path=value ...] [--breakdown] [--case FILE]
@@ -28,7 +30,9 @@
 #include <vector>
 
 #include "bc/mirror_walls.hpp"
+#include "bench_state.hpp"
 #include "core/particles.hpp"
+#include "core/threads.hpp"
 #include "io/case_config.hpp"
 #include "io/config_error.hpp"
 #include "io/yaml_reader.hpp"
@@ -56,32 +60,6 @@ struct Options {
 // particles and ~170 neighbours per particle.
 constexpr double kDspParticleSteps = 2.3e5;
 constexpr double kDspVisitsLo = 3e7, kDspVisitsHi = 4e7;
-
-// The state of the owned particles in id order: x, v, rho, p (2D + 2 doubles per particle).
-template <int D>
-std::vector<double> state_by_id(const uwx::ParticleSet<D>& ps) {
-  std::vector<std::size_t> order(ps.n_owned);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return ps.id[a] < ps.id[b]; });
-  std::vector<double> s;
-  s.reserve(order.size() * (2 * D + 2));
-  for (const std::size_t i : order) {
-    for (int d = 0; d < D; ++d) s.push_back(ps.x[i][d]);
-    for (int d = 0; d < D; ++d) s.push_back(ps.v[i][d]);
-    s.push_back(ps.rho[i]);
-    s.push_back(ps.p[i]);
-  }
-  return s;
-}
-
-// FNV-1a over the bytes of that state.
-std::uint64_t state_hash(const std::vector<double>& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
-  for (std::size_t k = 0; k < s.size() * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ULL;
-  return h;
-}
 
 // Best-of-`reps` seconds of f().
 template <class F>
@@ -160,55 +138,73 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
   if (cfg.kernel != uwx::KernelType::gaussian)
     throw uwx::ConfigError("this benchmark runs the Gaussian kernel only");
   double best_wall = std::numeric_limits<double>::infinity(), worst_wall = 0.0, best_cpu = 0.0;
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
   std::uint64_t evals = 0, visits = 0, n = 0, hash = 0;
-  std::size_t ghosts = 0;
+  unsigned long long ghosts = 0;
   double t_sim = 0.0;
   long done = 0;
   for (long r = 0; r < o.repeat; ++r) {
-    Stage stage(cfg, MPI_COMM_WORLD);
+    Stage stage(cfg, comm);
     stage.init_particles();
     for (long s = 0; s < o.warmup; ++s) stage.step();
     const auto c0 = stage.counters();
     const long s0 = stage.steps();
+    MPI_Barrier(comm);
     const auto t0 = Clock::now();
     const std::clock_t cpu0 = std::clock();
     for (long s = 0; s < o.steps; ++s) stage.step();
-    const double wall = seconds_since(t0);
-    const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    // The slowest rank's wall, all ranks' CPU, all ranks' visits: the run's figures.
+    double times[2] = {seconds_since(t0),
+                       static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC};
+    double wall = 0.0, cpu = 0.0;
+    MPI_Allreduce(&times[0], &wall, 1, MPI_DOUBLE, MPI_MAX, comm);
+    MPI_Allreduce(&times[1], &cpu, 1, MPI_DOUBLE, MPI_SUM, comm);
+    unsigned long long local_visits = stage.counters().neighbour_visits - c0.neighbour_visits;
+    unsigned long long all_visits = 0;
+    MPI_Allreduce(&local_visits, &all_visits, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
     worst_wall = std::max(worst_wall, wall);
     if (wall < best_wall) {
       best_wall = wall;
       best_cpu = cpu;
-      evals = stage.counters().evaluations - c0.evaluations;
-      visits = stage.counters().neighbour_visits - c0.neighbour_visits;
+      evals = stage.counters().evaluations - c0.evaluations;  // every rank evaluates alike
+      visits = all_visits;
       done = stage.steps() - s0;
     }
     n = stage.global_count();
-    ghosts = stage.particles().size() - stage.particles().n_owned;
+    unsigned long long local_ghosts = stage.particles().size() - stage.particles().n_owned;
+    MPI_Allreduce(&local_ghosts, &ghosts, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
     t_sim = stage.time();
-    const std::vector<double> state = state_by_id(stage.particles());
-    hash = state_hash(state);
-    if (r + 1 == o.repeat && !o.dump.empty()) {
+    const std::vector<double> state = bench::global_state_by_id(stage.particles(), comm);
+    hash = bench::state_hash(state);
+    if (rank == 0 && r + 1 == o.repeat && !o.dump.empty()) {
       std::FILE* f = std::fopen(o.dump.c_str(), "wb");
       if (!f || std::fwrite(state.data(), sizeof(double), state.size(), f) != state.size())
         throw std::runtime_error("cannot write " + o.dump);
       std::fclose(f);
     }
-    if (r + 1 == o.repeat) {
+    if (r + 1 == o.repeat && rank == 0) {
       const double passes =
           static_cast<double>(evals) * (cfg.density == uwx::DensityModel::summation ? 2.0 : 1.0);
       const double ps_rate = static_cast<double>(done) * static_cast<double>(n) / best_wall;
       const double nbr = static_cast<double>(visits) / (passes * static_cast<double>(n));
-      const double vrate = static_cast<double>(visits) / best_wall;
-      std::printf("case %s, %dD, BubbleStage<%d, Gaussian>, 1 rank, 1 thread, double precision\n",
-                  cfg.name.c_str(), D, D);
+      const int threads = uwx::pair_loop_threads();
+      const double vrate = static_cast<double>(visits) / best_wall / (ranks * threads);
       std::printf(
-          "  particles                     %llu (+ %zu mirror ghosts), spacing %g m, h %g m\n",
+          "case %s, %dD, BubbleStage<%d, Gaussian>, %d rank%s x %d thread%s (OMP_NUM_THREADS), "
+          "double precision\n",
+          cfg.name.c_str(), D, D, ranks, ranks == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
+      std::printf(
+          "  particles                     %llu (+ %llu mirror and halo ghosts), spacing %g m, "
+          "h %g m\n",
           static_cast<unsigned long long>(n), ghosts, cfg.spacing, cfg.h());
       std::printf("  steps timed                   %ld (after %ld warm-up), t = %.4e s\n", done,
                   o.warmup, t_sim);
       std::printf(
-          "  wall                          %.3f s (best of %ld; worst %.3f s); cpu %.3f s\n",
+          "  wall                          %.3f s (best of %ld; worst %.3f s); cpu %.3f s "
+          "(all ranks)\n",
           best_wall, o.repeat, worst_wall, best_cpu);
       std::printf("  particle-steps/s              %.3e\n", ps_rate);
       std::printf("  evaluations per step          %.2f\n",
@@ -227,7 +223,12 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
           "  ratio uwx/DSPH                particle-steps %.2f, neighbour visits %.2f-%.2f\n",
           ps_rate / kDspParticleSteps, vrate / kDspVisitsHi, vrate / kDspVisitsLo);
       std::printf("state hash %016llx\n", static_cast<unsigned long long>(hash));
-      if (o.breakdown) breakdown<D>(stage, cfg);
+    }
+    if (r + 1 == o.repeat && o.breakdown) {
+      if (ranks == 1)
+        breakdown<D>(stage, cfg);
+      else if (rank == 0)
+        std::printf("(--breakdown times one rank's evaluation: run it on 1 rank)\n");
     }
   }
   return 0;
