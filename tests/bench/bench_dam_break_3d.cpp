@@ -151,6 +151,7 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
     stage.init_particles();
     for (long s = 0; s < o.warmup; ++s) stage.step();
     const auto c0 = stage.counters();
+    const uwx::StageTimers tm0 = stage.timers();
     const long s0 = stage.steps();
     MPI_Barrier(comm);
     const auto t0 = Clock::now();
@@ -172,6 +173,30 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
       evals = stage.counters().evaluations - c0.evaluations;  // every rank evaluates alike
       visits = all_visits;
       done = stage.steps() - s0;
+    }
+    // Per rank: the parts of its evaluations, its owned particles and its visits; the least and
+    // the most over the ranks (where a second rank's time goes).
+    const uwx::StageTimers& tm = stage.timers();
+    double part[8] = {tm.ghosts_cells_seconds - tm0.ghosts_cells_seconds,
+                      tm.density_seconds - tm0.density_seconds,
+                      tm.eos_seconds - tm0.eos_seconds,
+                      tm.force_seconds - tm0.force_seconds,
+                      tm.exchange_seconds - tm0.exchange_seconds,
+                      times[0],
+                      static_cast<double>(stage.particles().n_owned),
+                      static_cast<double>(local_visits)};
+    part[5] -= part[0] + part[1] + part[2] + part[3] + part[4];  // outside the evaluations
+    double part_min[8], part_max[8];
+    MPI_Allreduce(part, part_min, 8, MPI_DOUBLE, MPI_MIN, comm);
+    MPI_Allreduce(part, part_max, 8, MPI_DOUBLE, MPI_MAX, comm);
+    if (rank == 0 && r + 1 == o.repeat && ranks > 1) {
+      const char* names[8] = {"ghosts + cells",  "density pass",    "EOS",
+                              "force pass",      "exchange",        "rest of the step",
+                              "owned particles", "neighbour visits"};
+      std::printf("per rank, least and most (the last repeat):\n");
+      for (int k = 0; k < 8; ++k)
+        std::printf(k < 6 ? "  %-18s %10.3f s %10.3f s\n" : "  %-18s %10.0f   %10.0f\n", names[k],
+                    part_min[k], part_max[k]);
     }
     n = stage.global_count();
     unsigned long long local_ghosts = stage.particles().size() - stage.particles().n_owned;
