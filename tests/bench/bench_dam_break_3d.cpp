@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "bc/mirror_walls.hpp"
+#include "bench_args.hpp"
 #include "bench_state.hpp"
 #include "core/particles.hpp"
 #include "core/threads.hpp"
@@ -261,34 +262,29 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw uwx::ConfigError(s + ": needs a value");
-      return argv[++k];
-    };
-    if (s == "--2d")
+  bench::Args a(argc, argv);
+  while (a.next()) {
+    if (a.is("--2d"))
       o.two_d = true;
-    else if (s == "--breakdown")
+    else if (a.is("--breakdown"))
       o.breakdown = true;
-    else if (s == "--spacing")
-      o.spacing = value();
-    else if (s == "--steps")
-      o.steps = std::stol(value());
-    else if (s == "--warmup")
-      o.warmup = std::stol(value());
-    else if (s == "--repeat")
-      o.repeat = std::max(1L, std::stol(value()));
-    else if (s == "--set")
-      o.sets.push_back(value());
-    else if (s == "--case")
-      o.case_file = value();
-    else if (s == "--dump")
-      o.dump = value();
+    else if (a.is("--spacing"))
+      o.spacing = a.value();
+    else if (a.is("--steps"))
+      o.steps = std::stol(a.value());
+    else if (a.is("--warmup"))
+      o.warmup = std::stol(a.value());
+    else if (a.is("--repeat"))
+      o.repeat = std::max(1L, std::stol(a.value()));
+    else if (a.is("--set"))
+      o.sets.push_back(a.value());
+    else if (a.is("--case"))
+      o.case_file = a.value();
+    else if (a.is("--dump"))
+      o.dump = a.value();
     else
-      throw uwx::ConfigError(
-          "unknown option " + s +
-          "\nusage: bench_dam_break_3d [--2d] [--spacing DX] [--steps N] "
+      a.unknown(
+          "bench_dam_break_3d [--2d] [--spacing DX] [--steps N] "
           "[--warmup N] [--repeat N] [--set k=v] [--breakdown] [--case FILE] [--dump FILE]");
   }
   return o;

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "decomp/orb.hpp"
 #include "io/case_config.hpp"
 #include "io/config_error.hpp"
@@ -155,32 +156,27 @@ std::vector<int> parse_list(const std::string& s) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw uwx::ConfigError(s + ": needs a value");
-      return argv[++k];
-    };
-    if (s == "--case")
-      o.case_file = value();
-    else if (s == "--spacing")
-      o.spacing = value();
-    else if (s == "--ranks")
-      o.ranks = parse_list(value());
-    else if (s == "--rate")
-      o.rate = std::stod(value());
-    else if (s == "--latency")
-      o.latency = std::stod(value());
-    else if (s == "--bandwidth")
-      o.bandwidth = std::stod(value());
-    else if (s == "--per-rank")
-      o.per_rank = std::stod(value());
-    else if (s == "--set")
-      o.sets.push_back(value());
+  bench::Args a(argc, argv);
+  while (a.next()) {
+    if (a.is("--case"))
+      o.case_file = a.value();
+    else if (a.is("--spacing"))
+      o.spacing = a.value();
+    else if (a.is("--ranks"))
+      o.ranks = parse_list(a.value());
+    else if (a.is("--rate"))
+      o.rate = std::stod(a.value());
+    else if (a.is("--latency"))
+      o.latency = std::stod(a.value());
+    else if (a.is("--bandwidth"))
+      o.bandwidth = std::stod(a.value());
+    else if (a.is("--per-rank"))
+      o.per_rank = std::stod(a.value());
+    else if (a.is("--set"))
+      o.sets.push_back(a.value());
     else
-      throw uwx::ConfigError(
-          "unknown option " + s +
-          "\nusage: bench_decomposition [--case FILE] [--spacing DX] [--ranks 1,2,4,...] "
+      a.unknown(
+          "bench_decomposition [--case FILE] [--spacing DX] [--ranks 1,2,4,...] "
           "[--rate R] [--latency S] [--bandwidth B] [--per-rank N] [--set k=v]");
   }
   return o;

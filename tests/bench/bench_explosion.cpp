@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "io/case_config.hpp"
 #include "io/config_error.hpp"
 #include "io/yaml_reader.hpp"
@@ -30,21 +31,16 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw uwx::ConfigError(s + ": needs a value");
-      return argv[++k];
-    };
-    if (s == "--case")
-      o.case_file = value();
-    else if (s == "--out")
-      o.out = value();
-    else if (s == "--set")
-      o.sets.push_back(value());
+  bench::Args a(argc, argv);
+  while (a.next()) {
+    if (a.is("--case"))
+      o.case_file = a.value();
+    else if (a.is("--out"))
+      o.out = a.value();
+    else if (a.is("--set"))
+      o.sets.push_back(a.value());
     else
-      throw uwx::ConfigError("unknown option " + s +
-                             "\nusage: bench_explosion [--case FILE] [--out DIR] [--set k=v]");
+      a.unknown("bench_explosion [--case FILE] [--out DIR] [--set k=v]");
   }
   return o;
 }

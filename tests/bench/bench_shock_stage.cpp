@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "bench_state.hpp"
 #include "core/particles.hpp"
 #include "core/threads.hpp"
@@ -151,30 +152,25 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw uwx::ConfigError(s + ": needs a value");
-      return argv[++k];
-    };
-    if (s == "--case")
-      o.case_file = value();
-    else if (s == "--explosion")
-      o.explosion = value();
-    else if (s == "--spacing")
-      o.spacing = value();
-    else if (s == "--steps")
-      o.steps = std::stol(value());
-    else if (s == "--warmup")
-      o.warmup = std::stol(value());
-    else if (s == "--repeat")
-      o.repeat = std::max(1L, std::stol(value()));
-    else if (s == "--set")
-      o.sets.push_back(value());
+  bench::Args a(argc, argv);
+  while (a.next()) {
+    if (a.is("--case"))
+      o.case_file = a.value();
+    else if (a.is("--explosion"))
+      o.explosion = a.value();
+    else if (a.is("--spacing"))
+      o.spacing = a.value();
+    else if (a.is("--steps"))
+      o.steps = std::stol(a.value());
+    else if (a.is("--warmup"))
+      o.warmup = std::stol(a.value());
+    else if (a.is("--repeat"))
+      o.repeat = std::max(1L, std::stol(a.value()));
+    else if (a.is("--set"))
+      o.sets.push_back(a.value());
     else
-      throw uwx::ConfigError(
-          "unknown option " + s +
-          "\nusage: bench_shock_stage [--case FILE | --explosion FILE] [--spacing DX] "
+      a.unknown(
+          "bench_shock_stage [--case FILE | --explosion FILE] [--spacing DX] "
           "[--steps N] [--warmup N] [--repeat N] [--set k=v]");
   }
   return o;
