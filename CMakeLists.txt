@@ -26,6 +26,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # No fused multiply-add contraction: the same expression gives the same bits wherever it is
 # inlined, which the bitwise rank-count and restart guarantees rely on.
 add_compile_options(-ffp-contract=off)
+# errno is not read after a math call; without it std::sqrt is one instruction, and a loop of
+# them vectorises (kernel/kernel_batch.hpp). The results are the same bits.
+add_compile_options(-fno-math-errno)
 if(UWX_WERROR)
   add_compile_options(-Werror)
 endif()

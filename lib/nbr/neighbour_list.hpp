@@ -27,12 +27,15 @@ class NeighbourList {
     part_.assign(n, 0);
   }
   /// Record point i's neighbours on thread t: begin(i, t), then add(t, j) for each in the
-  /// traversal's order, then end(i, t).
+  /// traversal's order (or add_n for several), then end(i, t).
   void begin(std::uint32_t i, int t = 0) {
     part_[i] = static_cast<std::uint16_t>(t);
     begin_[i] = j_[t].j.size();
   }
   void add(int t, std::uint32_t j) { j_[t].j.push_back(j); }
+  void add_n(int t, const std::uint32_t* j, std::size_t n) {
+    j_[t].j.insert(j_[t].j.end(), j, j + n);
+  }
   void end(std::uint32_t i, int t = 0) { end_[i] = j_[t].j.size(); }
 
   /// f(j, x[i] - x[j], r^2) for the recorded neighbours of i; x the positions of the traversal.

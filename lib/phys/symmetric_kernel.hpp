@@ -6,6 +6,9 @@
 // The smoothing length follows the density, h_i = h0 (rho0/rho_i)^(1/D) = kappa (m_i/rho_i)^(1/D)
 // with kappa = h0/dx (a lattice particle has m_i/rho0 = dx^D).
 #include <cmath>
+#include <cstddef>
+
+#include "kernel/kernel_batch.hpp"
 
 namespace uwx {
 
@@ -23,6 +26,17 @@ struct SymmetricKernel {
   /// fac(r, h_ij) from r^2, so that grad_i W_ij = fac x_ij.
   double fac(double r2, double hij) const {
     return unit.fac_r2(r2 / (hij * hij)) / (hd(hij) * hij * hij);
+  }
+  /// w and fac of n pairs at once (kernel/kernel_batch.hpp), the same bits; q2: n scratch.
+  void w_n(const double* r2, const double* hij, double* q2, double* w, std::size_t n) const {
+    for (std::size_t t = 0; t < n; ++t) q2[t] = r2[t] / (hij[t] * hij[t]);
+    kernel_w_r2_n(unit, q2, w, n);
+    for (std::size_t t = 0; t < n; ++t) w[t] = w[t] / hd(hij[t]);
+  }
+  void fac_n(const double* r2, const double* hij, double* q2, double* fac, std::size_t n) const {
+    for (std::size_t t = 0; t < n; ++t) q2[t] = r2[t] / (hij[t] * hij[t]);
+    kernel_fac_r2_n(unit, q2, fac, n);
+    for (std::size_t t = 0; t < n; ++t) fac[t] = fac[t] / (hd(hij[t]) * hij[t] * hij[t]);
   }
 };
 

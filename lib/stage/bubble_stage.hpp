@@ -23,6 +23,7 @@
 #include "nbr/cell_list.hpp"
 #include "nbr/level_cells.hpp"
 #include "nbr/neighbour_list.hpp"
+#include "nbr/pair_block.hpp"
 #include "phys/symmetric_kernel.hpp"
 #include "stage/stage_common.hpp"
 #include "stage/stage_core.hpp"
@@ -157,6 +158,7 @@ class BubbleStage : public StageCore<D, BubbleStage<D, Kernel>> {
   double sigma_;     ///< surface tension coefficient (0: off)
 
   NeighbourList<D> nbrs_;         ///< the summation density pass's neighbours, for the later passes
+  PairBlocks<D> blocks_;          ///< one neighbourhood a thread, its kernels evaluated at once
   std::vector<Vec<D>> grad_c_;    ///< colour gradient of the owned particles
   std::vector<Vec<D>> normal_;    ///< unit interface normal (zero: none), owned + ghosts
   std::uint64_t cavitating_ = 0;  ///< owned particles cut off at the last evaluation

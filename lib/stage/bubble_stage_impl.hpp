@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -18,6 +19,7 @@
 #include "io/format_double.hpp"
 #include "io/log.hpp"
 #include "kernel/kernel.hpp"
+#include "kernel/kernel_batch.hpp"
 #include "kernel/lattice_sum.hpp"
 #include "phys/continuity.hpp"
 #include "phys/interface.hpp"
@@ -394,6 +396,7 @@ void BubbleStage<D, Kernel>::summation_pass() {
   [[maybe_unused]] const double r2max = kernel_.radius2;
   if constexpr (Variable) x_eval_.assign(ps_.x.begin(), ps_.x.begin() + n);
   nbrs_.reset(n, pair_loop_threads());
+  blocks_.reserve(pair_loop_threads());
   this->for_each_owned([&](std::uint32_t i) {
     [[maybe_unused]] const double hi = ps_.h[i];
     [[maybe_unused]] const int li = adapt::level_of(ps_.id[i]);
@@ -401,25 +404,37 @@ void BubbleStage<D, Kernel>::summation_pass() {
     std::uint64_t visits = 0;
     const int thread = thread_index();
     nbrs_.begin(i, thread);
-    const auto term = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
-      if constexpr (Variable) {
-        const int lj = adapt::level_of(ps_.id[j]);
-        if (lj == li) {  // the common case, as fast as without refinement
-          if (r2 >= level_kernel_[li].radius2) return;
-          sigma += level_kernel_[li].w_r2(r2);
-        } else {
-          sigma += lattice_w(i, j, xij);
-        }
-      } else {
-        sigma += kernel_.w_r2(r2);
-      }
-      nbrs_.add(thread, j);
-      ++visits;
+    // The candidates first, then their kernels at once (nbr/pair_block.hpp), then the sum in
+    // the traversal's order.
+    PairBlock<D>& b = blocks_[thread];
+    typename PairBlock<D>::Writer fill(b);
+    const auto gather = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+      fill.add(j, xij, r2);
     };
     if constexpr (Variable)
-      lcells_.for_each_neighbour(ps_.x[i], hi, term, reach_slack());
+      lcells_.for_each_neighbour(ps_.x[i], hi, gather, reach_slack());
     else
-      cells_.for_each_neighbour(ps_.x[i], r2max, term);
+      cells_.for_each_neighbour(ps_.x[i], r2max, gather);
+    fill.done();
+    const Kernel& own = Variable ? level_kernel_[li] : kernel_;  // h_i
+    kernel_w_r2_n(own, b.r2s(), b.kernels(), b.size());
+    if constexpr (Variable) {
+      for (std::size_t t = 0; t < b.size(); ++t) {
+        const std::uint32_t j = b.j(t);
+        if (adapt::level_of(ps_.id[j]) == li) {  // the common case, as fast as without refinement
+          if (b.r2(t) >= own.radius2) continue;
+          sigma += b.kernel(t);
+        } else {
+          sigma += lattice_w(i, j, b.dx(t));
+        }
+        nbrs_.add(thread, j);
+        ++visits;
+      }
+    } else {
+      for (std::size_t t = 0; t < b.size(); ++t) sigma += b.kernel(t);
+      nbrs_.add_n(thread, b.js(), b.size());
+      visits = b.size();
+    }
     nbrs_.end(i, thread);
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;  // thesis eq. 2.23
@@ -521,6 +536,7 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
   acc_.resize(n);
   drho_.resize(n);
   if constexpr (Variable) shift_.resize(n);
+  blocks_.reserve(pair_loop_threads());
   const auto& x = ps_.x;
   const auto& v = ps_.v;
   this->for_each_owned_costed(
@@ -545,12 +561,13 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
             Eigen::Matrix<double, D, D>::Zero();  // sum_j V_j grad W_ij (x) x_ji
         [[maybe_unused]] bool mixed = false;      // a neighbour of another level
         [[maybe_unused]] const std::uint64_t level_i = ps_.id[i] >> adapt::kLevelShift;
-        const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+        // fac_own: the kernel of i's h, from the block (the pair's own where h_j = h_i).
+        // pi_pre: Pi_ij from the block (fixed h).
+        const auto pair = [&](std::uint32_t j, const Vec<D>& xij, double r2, double fac_own,
+                              [[maybe_unused]] double pi_pre) {
           ++visits;
           [[maybe_unused]] const double hij = Variable ? 0.5 * (hi + ps_.h[j]) : h;
-          const double fac = !Variable        ? kernel_.fac_r2(r2)
-                             : ps_.h[j] == hi ? level_kernel_[level_i].fac_r2(r2)
-                                              : vkernel_.fac(r2, hij);
+          const double fac = !Variable || ps_.h[j] == hi ? fac_own : vkernel_.fac(r2, hij);
           const Vec<D> vij = vi - v[j];
           double vv_i, vv_j;  // the volume factors of i's and j's terms
           if constexpr (Variable && !Continuity) {
@@ -580,9 +597,10 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
             force += hu_adams_viscous_force<D>(eta_i, eta_[ps_.mat[j]], vv_i, vv_j, fac, r2,
                                                Variable ? eps2 * hij * hij : eps2h2, vij);
           if constexpr (VM == ViscosityModel::monaghan) {
-            const double pi =
-                monaghan_pi(vij.dot(xij), r2, hij, Variable ? eps2 * hij * hij : eps2h2,
-                            0.5 * (c_i + ps_.c[j]), 0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+            const double pi = !Variable ? pi_pre
+                                        : monaghan_pi(vij.dot(xij), r2, hij, eps2 * hij * hij,
+                                                      0.5 * (c_i + ps_.c[j]),
+                                                      0.5 * (rho_i + ps_.rho[j]), alpha, beta);
             av -= (ps_.m[j] * pi * fac) * xij;
           }
           if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
@@ -597,12 +615,46 @@ void BubbleStage<D, Kernel>::force_pass_impl() {
                                  kappa_den);
         };
         // The summation density's pass has found the neighbours; the continuity density has none.
+        // Gathered first, their kernels at once, then the pair terms in the traversal's order.
+        PairBlock<D>& b = blocks_[thread_index()];
+        typename PairBlock<D>::Writer fill(b);
+        const auto gather = [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+          fill.add(j, xij, r2);
+        };
         if constexpr (Continuity && Variable)
-          lcells_.for_each_neighbour(x[i], hi, pair);
+          lcells_.for_each_neighbour(x[i], hi, gather);
         else if constexpr (Continuity)
-          cells_.for_each_neighbour(x[i], r2max, pair);
+          cells_.for_each_neighbour(x[i], r2max, gather);
         else
-          nbrs_.for_each(i, x, pair);
+          nbrs_.for_each(i, x, gather);
+        fill.done();
+        kernel_fac_r2_n(Variable ? level_kernel_[level_i] : kernel_, b.r2s(), b.kernels(),
+                        b.size());
+        if constexpr (VM == ViscosityModel::monaghan && !Variable) {
+          // Pi_ij of every pair ahead, in vector lanes: its two divisions, a dependent pair,
+          // held up the pair loop, and a branch on approaching pairs is mispredicted (they
+          // alternate at random in a flow). Computed for all, kept for the approaching.
+          const double* vd = v.front().data();
+          const double *x0 = b.dxs(0), *x1 = b.dxs(D > 1 ? 1 : 0), *x2 = b.dxs(D > 2 ? 2 : 0);
+          const double *c = ps_.c.data(), *rho = ps_.rho.data();
+          const std::uint32_t* js = b.js();
+          double* pi_ij = b.extra(3);
+          const std::size_t m = b.size();
+          const double vi0 = vi[0], vi1 = vi[D > 1 ? 1 : 0], vi2 = vi[D > 2 ? 2 : 0];
+          const double* r2 = b.r2s();
+          double *vx = b.extra(0), *cbar = b.extra(1), *rhobar = b.extra(2);
+          for (std::size_t t = 0; t < m; ++t) {
+            const std::size_t j = js[t];
+            // vij.dot(xij), vij = vi - v[j], in Eigen's order of the sum.
+            vx[t] = dot<D>(vi0 - vd[D * j], D > 1 ? vi1 - vd[D * j + 1] : 0.0,
+                           D > 2 ? vi2 - vd[D * j + 2] : 0.0, x0[t], x1[t], x2[t]);
+            cbar[t] = 0.5 * (c_i + c[j]);
+            rhobar[t] = 0.5 * (rho_i + rho[j]);
+          }
+          monaghan_pi_n(vx, r2, h, eps2h2, cbar, rhobar, alpha, beta, pi_ij, m);
+        }
+        for (std::size_t t = 0; t < b.size(); ++t)
+          pair(b.j(t), b.dx(t), b.r2(t), b.kernel(t), b.extra(3)[t]);
         if constexpr (Variable && !Continuity) {
           shift_[i] = Vec<D>::Zero();
         } else if constexpr (Variable) {

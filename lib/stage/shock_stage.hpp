@@ -29,6 +29,7 @@
 #include "io/hdf5_writer.hpp"
 #include "kernel/kernel.hpp"
 #include "nbr/cell_list.hpp"
+#include "nbr/pair_block.hpp"
 #include "phys/symmetric_kernel.hpp"
 #include "stage/stage_common.hpp"
 #include "stage/stage_core.hpp"
@@ -113,6 +114,16 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   double burn_fraction(std::size_t i, const JwlEos& j) const;
   /// The pair loops' search radius for particle i (see h_near_).
   double query_radius(std::uint32_t i) const;
+  /// The calling thread's PairBlock, filled with i's candidates within radius rq.
+  [[gnu::always_inline]] inline PairBlock<D>& gather_block(std::uint32_t i, double rq) {
+    PairBlock<D>& b = blocks_[thread_index()];
+    typename PairBlock<D>::Writer fill(b);
+    cells_.for_each_neighbour(
+        ps_.x[i], rq * rq,
+        [&](std::uint32_t j, const Vec<D>& xij, double r2) { fill.add(j, xij, r2); });
+    fill.done();
+    return b;
+  }
   template <bool Continuity, bool Viscous, bool Curved>
   [[gnu::flatten]] void force_pass_impl();
 
@@ -127,6 +138,7 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   std::vector<double> de_, phi_max_;
   /// Per particle of the cell list, the largest h in its cell's stencil (CellList::stencil_max).
   std::vector<double> h_near_;
+  PairBlocks<D> blocks_;  ///< one neighbourhood a thread, its kernels evaluated at once
   std::vector<double> e_start_, m_start_;
 };
 

@@ -137,17 +137,22 @@ void ShockStage<D, Kernel>::density_pass() {
     return;
   }
   // Summation density with h_ij (thesis eqs. 2.22-2.24): sigma_i = sum_j W(r_ij, h_ij).
+  blocks_.reserve(pair_loop_threads());
   this->for_each_owned([&](std::uint32_t i) {
     const double hi = ps_.h[i];
     const double rq = query_radius(i);
     double sigma = 0.0;
     std::uint64_t visits = 0;
-    cells_.for_each_neighbour(ps_.x[i], rq * rq, [&](std::uint32_t j, const Vec<D>&, double r2) {
-      const double w = kernel_.w(r2, 0.5 * (hi + ps_.h[j]));
-      if (w == 0.0) return;
-      sigma += w;
+    PairBlock<D>& b = gather_block(i, rq);
+    const std::size_t m = b.size();
+    double *hij = b.extra(0), *w = b.kernels();
+    for (std::size_t t = 0; t < m; ++t) hij[t] = 0.5 * (hi + ps_.h[b.j(t)]);
+    kernel_.w_n(b.r2s(), hij, b.extra(1), w, m);
+    for (std::size_t t = 0; t < m; ++t) {
+      if (w[t] == 0.0) continue;
+      sigma += w[t];
       ++visits;
-    });
+    }
     ps_.vol[i] = 1.0 / sigma;
     ps_.rho[i] = ps_.m[i] * sigma;
     return visits;
@@ -190,6 +195,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
   acc_.resize(n);
   drho_.resize(n);
   de_.resize(n);
+  blocks_.reserve(pair_loop_threads());
   phi_max_.resize(n);
   const auto& x = ps_.x;
   const auto& v = ps_.v;
@@ -210,31 +216,36 @@ void ShockStage<D, Kernel>::force_pass_impl() {
         double heat = 0.0;              // de_i/dt from the viscosity
         double div = 0.0, phi_max = 0.0;
         std::uint64_t visits = 0;
-        cells_.for_each_neighbour(
-            x[i], rq * rq, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
-              const double hij = 0.5 * (hi + ps_.h[j]);
-              const double fac = kernel_.fac(r2, hij);
-              if (fac == 0.0) return;  // outside the pair's support (or the particle itself)
-              ++visits;
-              const double w_j = Curved ? weight(j) : 1.0;
-              const double pv = pv_i + w_j * ps_.p[j] * ps_.vol[j] * ps_.vol[j];
-              const Vec<D> vij = vi - v[j];
-              const double vx = vij.dot(xij);
-              force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
-              work += pressure_work_term(pv, fac, vx);
-              if constexpr (Viscous) {
-                const double eps2h2 = eps2 * hij * hij;
-                const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
-                                              0.5 * (rho_i + ps_.rho[j]), alpha, beta);
-                if (pi != 0.0) {
-                  const double mj = Curved ? ps_.m[j] * 0.5 * (w_i + w_j) / w_i : ps_.m[j];
-                  av -= (mj * pi * fac) * xij;
-                  heat += viscous_heating_term(mj, pi, fac, vx);
-                  phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
-                }
-              }
-              if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
-            });
+        PairBlock<D>& b = gather_block(i, rq);
+        const std::size_t m = b.size();
+        double *hij_t = b.extra(0), *fac_t = b.kernels();
+        for (std::size_t t = 0; t < m; ++t) hij_t[t] = 0.5 * (hi + ps_.h[b.j(t)]);
+        kernel_.fac_n(b.r2s(), hij_t, b.extra(1), fac_t, m);
+        for (std::size_t t = 0; t < m; ++t) {
+          const std::uint32_t j = b.j(t);
+          const Vec<D> xij = b.dx(t);
+          const double r2 = b.r2(t), hij = hij_t[t], fac = fac_t[t];
+          if (fac == 0.0) continue;  // outside the pair's support (or the particle itself)
+          ++visits;
+          const double w_j = Curved ? weight(j) : 1.0;
+          const double pv = pv_i + w_j * ps_.p[j] * ps_.vol[j] * ps_.vol[j];
+          const Vec<D> vij = vi - v[j];
+          const double vx = vij.dot(xij);
+          force += hu_adams_pressure_force<D>(pv_i, pv - pv_i, fac, xij);
+          work += pressure_work_term(pv, fac, vx);
+          if constexpr (Viscous) {
+            const double eps2h2 = eps2 * hij * hij;
+            const double pi = monaghan_pi(vx, r2, hij, eps2h2, 0.5 * (c_i + ps_.c[j]),
+                                          0.5 * (rho_i + ps_.rho[j]), alpha, beta);
+            if (pi != 0.0) {
+              const double mj = Curved ? ps_.m[j] * 0.5 * (w_i + w_j) / w_i : ps_.m[j];
+              av -= (mj * pi * fac) * xij;
+              heat += viscous_heating_term(mj, pi, fac, vx);
+              phi_max = std::max(phi_max, std::abs(hij * vx / (r2 + eps2h2)));  // phi_ij (2.28)
+            }
+          }
+          if constexpr (Continuity) div += continuity_rate_term<D>(ps_.vol[j], fac, xij, vij);
+        }
         acc_[i] = force / (w_i * ps_.m[i]) + av + gravity_;
         de_[i] = work / (w_i * ps_.m[i]) + heat;
         drho_[i] = Continuity ? rho_i * div : 0.0;
