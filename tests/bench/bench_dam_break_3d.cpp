@@ -38,6 +38,7 @@
 #include "io/config_error.hpp"
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
+#include "kernel/vector_exp.hpp"
 #include "nbr/cell_list.hpp"
 #include "stage/bubble_stage.hpp"
 #include "time/predictor_corrector.hpp"
@@ -220,8 +221,9 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
       const double vrate = static_cast<double>(visits) / best_wall / (ranks * threads);
       std::printf(
           "case %s, %dD, BubbleStage<%d, Gaussian>, %d rank%s x %d thread%s (OMP_NUM_THREADS), "
-          "double precision\n",
-          cfg.name.c_str(), D, D, ranks, ranks == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
+          "double precision, exp %s\n",
+          cfg.name.c_str(), D, D, ranks, ranks == 1 ? "" : "s", threads, threads == 1 ? "" : "s",
+          uwx::exp_n_path());
       std::printf(
           "  particles                     %llu (+ %llu mirror and halo ghosts), spacing %g m, "
           "h %g m\n",

@@ -34,6 +34,7 @@
 #include "io/config_error.hpp"
 #include "io/yaml_reader.hpp"
 #include "kernel/gaussian.hpp"
+#include "kernel/vector_exp.hpp"
 #include "nbr/cell_list.hpp"
 #include "stage/charge_cases.hpp"
 #include "stage/shock_stage.hpp"
@@ -122,8 +123,10 @@ int run(const uwx::CaseConfig& cfg, const Options& o) {
     const double passes = evals * (cfg.density == uwx::DensityModel::summation ? 2.0 : 1.0);
     const int threads = uwx::pair_loop_threads();
     std::printf(
-        "case %s, %dD, ShockStage<%d, Gaussian>, %d rank%s x %d thread%s, double precision\n",
-        cfg.name.c_str(), D, D, ranks, ranks == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
+        "case %s, %dD, ShockStage<%d, Gaussian>, %d rank%s x %d thread%s, double precision, "
+        "exp %s\n",
+        cfg.name.c_str(), D, D, ranks, ranks == 1 ? "" : "s", threads, threads == 1 ? "" : "s",
+        uwx::exp_n_path());
     std::printf(
         "  particles                     %.0f, spacing %g m, h0 %g m, h_max %g m (%.2f h0)\n", n,
         cfg.spacing, cfg.h(), stage.h_max(), stage.h_max() / cfg.h());
