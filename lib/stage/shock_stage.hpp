@@ -114,7 +114,8 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
   double burn_fraction(std::size_t i, const JwlEos& j) const;
   /// The pair loops' search radius for particle i (see h_near_).
   double query_radius(std::uint32_t i) const;
-  /// The calling thread's PairBlock, filled with i's candidates within radius rq.
+  /// The calling thread's PairBlock, filled with i's candidates within radius rq and their
+  /// h_ij = (h_i + h_j)/2 in extra(0).
   [[gnu::always_inline]] inline PairBlock<D>& gather_block(std::uint32_t i, double rq) {
     PairBlock<D>& b = blocks_[thread_index()];
     typename PairBlock<D>::Writer fill(b);
@@ -122,6 +123,9 @@ class ShockStage : public StageCore<D, ShockStage<D, Kernel>> {
         ps_.x[i], rq * rq,
         [&](std::uint32_t j, const Vec<D>& xij, double r2) { fill.add(j, xij, r2); });
     fill.done();
+    const double hi = ps_.h[i];
+    double* hij = b.extra(0);
+    for (std::size_t t = 0; t < b.size(); ++t) hij[t] = 0.5 * (hi + ps_.h[b.j(t)]);
     return b;
   }
   template <bool Continuity, bool Viscous, bool Curved>

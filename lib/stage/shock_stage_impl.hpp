@@ -139,15 +139,13 @@ void ShockStage<D, Kernel>::density_pass() {
   // Summation density with h_ij (thesis eqs. 2.22-2.24): sigma_i = sum_j W(r_ij, h_ij).
   blocks_.reserve(pair_loop_threads());
   this->for_each_owned([&](std::uint32_t i) {
-    const double hi = ps_.h[i];
     const double rq = query_radius(i);
     double sigma = 0.0;
     std::uint64_t visits = 0;
     PairBlock<D>& b = gather_block(i, rq);
     const std::size_t m = b.size();
-    double *hij = b.extra(0), *w = b.kernels();
-    for (std::size_t t = 0; t < m; ++t) hij[t] = 0.5 * (hi + ps_.h[b.j(t)]);
-    kernel_.w_n(b.r2s(), hij, b.extra(1), w, m);
+    const double* w = b.kernels();
+    kernel_.w_n(b.r2s(), b.extra(0), b.extra(1), b.kernels(), m);
     for (std::size_t t = 0; t < m; ++t) {
       if (w[t] == 0.0) continue;
       sigma += w[t];
@@ -206,7 +204,7 @@ void ShockStage<D, Kernel>::force_pass_impl() {
   this->for_each_owned_costed(
       [&](std::uint32_t i) {
         const Vec<D> vi = v[i];
-        const double hi = ps_.h[i], rho_i = ps_.rho[i], c_i = ps_.c[i];
+        const double rho_i = ps_.rho[i], c_i = ps_.c[i];
         const double w_i = Curved ? weight(i) : 1.0;
         const double pv_i = w_i * ps_.p[i] * ps_.vol[i] * ps_.vol[i];
         const double rq = query_radius(i);
@@ -218,9 +216,8 @@ void ShockStage<D, Kernel>::force_pass_impl() {
         std::uint64_t visits = 0;
         PairBlock<D>& b = gather_block(i, rq);
         const std::size_t m = b.size();
-        double *hij_t = b.extra(0), *fac_t = b.kernels();
-        for (std::size_t t = 0; t < m; ++t) hij_t[t] = 0.5 * (hi + ps_.h[b.j(t)]);
-        kernel_.fac_n(b.r2s(), hij_t, b.extra(1), fac_t, m);
+        const double *hij_t = b.extra(0), *fac_t = b.kernels();
+        kernel_.fac_n(b.r2s(), b.extra(0), b.extra(1), b.kernels(), m);
         for (std::size_t t = 0; t < m; ++t) {
           const std::uint32_t j = b.j(t);
           const Vec<D> xij = b.dx(t);
